@@ -1,0 +1,32 @@
+package volvis.render;
+
+/** The render modes of the scene's {@code mode} key. */
+public enum Mode {
+    SLICER("slicer"),
+    MIP("mip"),
+    LMIP("lmip"),
+    COMPOSITE("composite"),
+    ISOSURFACE("isosurface"),
+    LEVOY("levoy"),
+    KNISS("kniss");
+
+    private final String key;
+
+    Mode(String key) {
+        this.key = key;
+    }
+
+    public String key() {
+        return key;
+    }
+
+    public static Mode fromKey(String key) {
+        for (Mode m : values()) {
+            if (m.key.equals(key)) {
+                return m;
+            }
+        }
+        throw new IllegalArgumentException("unknown mode '" + key
+                + "' (expected slicer, mip, lmip, composite, isosurface, levoy or kniss)");
+    }
+}

@@ -1,0 +1,52 @@
+package volvis.render;
+
+/**
+ * The knobs that trade quality for time and are not part of the picture (DESIGN.md):
+ * a step multiplier (with opacity correction), one ray per k×k pixel block, the opacity at which
+ * a ray may stop, and the number of threads (which never changes the pixels).
+ *
+ * @param stepMultiplier  factor ≥ 1 applied to the scene's step (interactive mode)
+ * @param blockSize       k ≥ 1: one ray per k×k block of pixels
+ * @param upsample        with blockSize > 1, interpolate bilinearly between block rays instead of filling blocks
+ * @param earlyTermination accumulated opacity at which compositing rays stop; 1 disables early termination
+ * @param threads         worker threads ≥ 1
+ */
+public record RenderOptions(double stepMultiplier, int blockSize, boolean upsample, double earlyTermination,
+                            int threads) {
+    /** SCENE.md's bound: stopping at A ≥ 1 - 1/512 keeps every channel within 1/255 of the full ray. */
+    public static final double DEFAULT_EARLY_TERMINATION = 1 - 1.0 / 512;
+
+    public RenderOptions {
+        if (!(stepMultiplier >= 1) || !Double.isFinite(stepMultiplier)) {
+            throw new IllegalArgumentException("step multiplier must be finite and >= 1, got " + stepMultiplier);
+        }
+        if (blockSize < 1) {
+            throw new IllegalArgumentException("block size must be >= 1, got " + blockSize);
+        }
+        if (!(earlyTermination > 0 && earlyTermination <= 1)) {
+            throw new IllegalArgumentException("early termination threshold must lie in (0, 1], got " + earlyTermination);
+        }
+        if (threads < 1) {
+            throw new IllegalArgumentException("threads must be >= 1, got " + threads);
+        }
+    }
+
+    /** Full quality on all available processors. */
+    public static RenderOptions full() {
+        return new RenderOptions(1, 1, false, DEFAULT_EARLY_TERMINATION, Runtime.getRuntime().availableProcessors());
+    }
+
+    /** An interactive frame: a coarser step and one ray per k×k block. */
+    public static RenderOptions interactive(double stepMultiplier, int blockSize) {
+        return new RenderOptions(stepMultiplier, blockSize, true, DEFAULT_EARLY_TERMINATION,
+                Runtime.getRuntime().availableProcessors());
+    }
+
+    public RenderOptions withThreads(int t) {
+        return new RenderOptions(stepMultiplier, blockSize, upsample, earlyTermination, t);
+    }
+
+    public RenderOptions withEarlyTermination(double threshold) {
+        return new RenderOptions(stepMultiplier, blockSize, upsample, threshold, threads);
+    }
+}

@@ -1,0 +1,5 @@
+package volvis.render;
+
+/** A colour with opacity, as the skeleton's transfer function returns it. */
+public record TFColor(double r, double g, double b, double a) {
+}

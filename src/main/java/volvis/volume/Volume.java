@@ -1,0 +1,314 @@
+package volvis.volume;
+
+import java.util.Arrays;
+import java.util.Objects;
+
+/**
+ * A regular 3-D grid of unsigned 8- or 16-bit voxels with a physical voxel size.
+ *
+ * <p>Voxel (x, y, z) is stored at index {@code x + X·(y + Y·z)} (x fastest) and sits at the physical
+ * point (x·sx, y·sy, z·sz). Instances are immutable: the voxel array is never exposed for writing.
+ * Derived data (min/max, histogram, gradients) is computed once, on first use, and cached.
+ */
+public final class Volume {
+    private final String name;
+    private final int dimX;
+    private final int dimY;
+    private final int dimZ;
+    private final double[] spacing;
+    private final VoxelType type;
+    private final byte[] bytes;   // UINT8 storage, else null
+    private final short[] shorts; // UINT16 storage, else null
+    private final ValueMapping mapping;
+    private final DerivedData derived;
+
+    private Volume(String name, int[] dims, double[] spacing, VoxelType type, byte[] bytes, short[] shorts,
+                   ValueMapping mapping, DerivedData derived) {
+        this.name = Objects.requireNonNull(name, "name");
+        this.dimX = dims[0];
+        this.dimY = dims[1];
+        this.dimZ = dims[2];
+        this.spacing = spacing.clone();
+        this.type = type;
+        this.bytes = bytes;
+        this.shorts = shorts;
+        this.mapping = Objects.requireNonNull(mapping, "mapping");
+        this.derived = derived != null ? derived : new DerivedData();
+    }
+
+    /** An 8-bit volume over {@code data} (taken, not copied: the caller must not change it afterwards). */
+    public static Volume ofBytes(String name, int[] dims, double[] spacing, byte[] data) {
+        checkShape(dims, spacing, data.length);
+        return new Volume(name, dims, spacing, VoxelType.UINT8, data, null, ValueMapping.IDENTITY, null);
+    }
+
+    /** A 16-bit unsigned volume over {@code data} (taken, not copied); each short is read as 0..65535. */
+    public static Volume ofShorts(String name, int[] dims, double[] spacing, short[] data) {
+        checkShape(dims, spacing, data.length);
+        return new Volume(name, dims, spacing, VoxelType.UINT16, null, data, ValueMapping.IDENTITY, null);
+    }
+
+    /** Checks dims and spacing; returns the voxel count. Dims must be ≥ 1 and their product fit an int array. */
+    public static int voxelCount(int[] dims) {
+        if (dims == null || dims.length != 3) {
+            throw new IllegalArgumentException("dims must have three entries");
+        }
+        long n = 1;
+        for (int d : dims) {
+            if (d < 1) {
+                throw new IllegalArgumentException("dims must be at least 1, got " + Arrays.toString(dims));
+            }
+            n *= d;
+            if (n > Integer.MAX_VALUE - 8) {
+                throw new IllegalArgumentException("dims " + Arrays.toString(dims) + " exceed the largest supported volume ("
+                        + (Integer.MAX_VALUE - 8) + " voxels)");
+            }
+        }
+        return (int) n;
+    }
+
+    private static void checkShape(int[] dims, double[] spacing, int length) {
+        int n = voxelCount(dims);
+        if (n != length) {
+            throw new IllegalArgumentException("dims " + Arrays.toString(dims) + " need " + n + " voxels, data has " + length);
+        }
+        checkSpacing(spacing);
+    }
+
+    private static void checkSpacing(double[] spacing) {
+        if (spacing == null || spacing.length != 3) {
+            throw new IllegalArgumentException("spacing must have three entries");
+        }
+        for (double s : spacing) {
+            if (!(s > 0) || !Double.isFinite(s)) {
+                throw new IllegalArgumentException("spacing must be finite and > 0, got " + Arrays.toString(spacing));
+            }
+        }
+    }
+
+    /** The same voxels with another physical voxel size (shares the data and the cached derived data). */
+    public Volume withSpacing(double[] newSpacing) {
+        checkSpacing(newSpacing);
+        if (Arrays.equals(newSpacing, spacing)) {
+            return this;
+        }
+        // Gradients depend on spacing, so only the spacing-free caches are shared.
+        return new Volume(name, dims(), newSpacing, type, bytes, shorts, mapping, derived.forOtherSpacing());
+    }
+
+    /** The same volume recording how stored values map to the file's original values. */
+    public Volume withMapping(ValueMapping newMapping) {
+        return new Volume(name, dims(), spacing, type, bytes, shorts, newMapping, derived);
+    }
+
+    public String name() {
+        return name;
+    }
+
+    public int dimX() {
+        return dimX;
+    }
+
+    public int dimY() {
+        return dimY;
+    }
+
+    public int dimZ() {
+        return dimZ;
+    }
+
+    /** A copy of the dimensions {X, Y, Z}. */
+    public int[] dims() {
+        return new int[] {dimX, dimY, dimZ};
+    }
+
+    public int voxelCount() {
+        return dimX * dimY * dimZ;
+    }
+
+    /** A copy of the physical voxel size {sx, sy, sz}. */
+    public double[] spacing() {
+        return spacing.clone();
+    }
+
+    public double spacing(int axis) {
+        return spacing[axis];
+    }
+
+    public VoxelType type() {
+        return type;
+    }
+
+    public ValueMapping mapping() {
+        return mapping;
+    }
+
+    /** The linear index of voxel (x, y, z); no bounds check. */
+    public int index(int x, int y, int z) {
+        return x + dimX * (y + dimY * z);
+    }
+
+    /** The stored (unsigned) value at a linear index. */
+    public int value(int index) {
+        return bytes != null ? bytes[index] & 0xFF : shorts[index] & 0xFFFF;
+    }
+
+    /** The stored (unsigned) value of voxel (x, y, z); the coordinates must lie inside the grid. */
+    public int value(int x, int y, int z) {
+        return value(x + dimX * (y + dimY * z));
+    }
+
+    /** The value of voxel (x, y, z) with each coordinate clamped to the grid (clamp-to-edge). */
+    public int valueClamped(int x, int y, int z) {
+        x = x < 0 ? 0 : (x >= dimX ? dimX - 1 : x);
+        y = y < 0 ? 0 : (y >= dimY ? dimY - 1 : y);
+        z = z < 0 ? 0 : (z >= dimZ ? dimZ - 1 : z);
+        return value(x + dimX * (y + dimY * z));
+    }
+
+    /** Skeleton-compatible accessor: the value of voxel (x, y, z). */
+    public short getVoxel(int x, int y, int z) {
+        return (short) value(x, y, z);
+    }
+
+    /** A copy of the voxels as unsigned ints, in storage order. */
+    public int[] toIntArray() {
+        int[] out = new int[voxelCount()];
+        for (int i = 0; i < out.length; i++) {
+            out[i] = value(i);
+        }
+        return out;
+    }
+
+    /** The raw 8-bit data for fast paths (do not modify), or null for 16-bit volumes. */
+    public byte[] rawBytes() {
+        return bytes;
+    }
+
+    /** The raw 16-bit data for fast paths (do not modify; read with {@code & 0xFFFF}), or null for 8-bit volumes. */
+    public short[] rawShorts() {
+        return shorts;
+    }
+
+    /** The smallest stored value (computed once). */
+    public int min() {
+        return derived.range(this)[0];
+    }
+
+    /** The largest stored value (computed once). */
+    public int max() {
+        return derived.range(this)[1];
+    }
+
+    /**
+     * A histogram of the stored values with one bin per value from 0 to {@link #max()}
+     * (length {@code max() + 1}); computed once. Do not modify the returned array.
+     */
+    public long[] histogram() {
+        return derived.histogram(this);
+    }
+
+    /** The gradient field of this volume in physical units, computed on first use and cached. */
+    public GradientVolume gradients() {
+        return derived.gradients(this);
+    }
+
+    /** Whether the gradients have been computed already (for tests of laziness and for progress display). */
+    public boolean hasGradients() {
+        return derived.hasGradients();
+    }
+
+    /** Physical extent of the box along an axis: (dim - 1) · spacing. */
+    public double extent(int axis) {
+        int d = axis == 0 ? dimX : axis == 1 ? dimY : dimZ;
+        return (d - 1) * spacing[axis];
+    }
+
+    @Override
+    public String toString() {
+        return name + " " + dimX + "x" + dimY + "x" + dimZ + " " + type.key() + " spacing " + Arrays.toString(spacing);
+    }
+
+    /** Lazily computed, cached data derived from one voxel array and spacing; thread-safe. */
+    private static final class DerivedData {
+        private volatile int[] range;
+        private volatile long[] histogram;
+        private volatile GradientVolume gradients;
+
+        /** A new cache for the same voxels at another spacing: value statistics carry over, gradients do not. */
+        DerivedData forOtherSpacing() {
+            DerivedData d = new DerivedData();
+            d.range = range;
+            d.histogram = histogram;
+            return d;
+        }
+
+        int[] range(Volume v) {
+            int[] r = range;
+            if (r == null) {
+                synchronized (this) {
+                    if (range == null) {
+                        range = computeRange(v);
+                    }
+                    r = range;
+                }
+            }
+            return r;
+        }
+
+        long[] histogram(Volume v) {
+            long[] h = histogram;
+            if (h == null) {
+                synchronized (this) {
+                    if (histogram == null) {
+                        histogram = computeHistogram(v, range(v)[1]);
+                    }
+                    h = histogram;
+                }
+            }
+            return h;
+        }
+
+        GradientVolume gradients(Volume v) {
+            GradientVolume g = gradients;
+            if (g == null) {
+                synchronized (this) {
+                    if (gradients == null) {
+                        gradients = GradientVolume.compute(v);
+                    }
+                    g = gradients;
+                }
+            }
+            return g;
+        }
+
+        boolean hasGradients() {
+            return gradients != null;
+        }
+    }
+
+    private static int[] computeRange(Volume v) {
+        int min = Integer.MAX_VALUE;
+        int max = Integer.MIN_VALUE;
+        int n = v.voxelCount();
+        for (int i = 0; i < n; i++) {
+            int s = v.value(i);
+            if (s < min) {
+                min = s;
+            }
+            if (s > max) {
+                max = s;
+            }
+        }
+        return new int[] {min, max};
+    }
+
+    private static long[] computeHistogram(Volume v, int max) {
+        long[] h = new long[max + 1];
+        int n = v.voxelCount();
+        for (int i = 0; i < n; i++) {
+            h[v.value(i)]++;
+        }
+        return h;
+    }
+}
