@@ -1,0 +1,184 @@
+package volvis.render;
+
+import com.google.gson.JsonArray;
+import com.google.gson.JsonElement;
+import com.google.gson.JsonNull;
+import com.google.gson.JsonObject;
+import com.google.gson.JsonPrimitive;
+import com.google.gson.Strictness;
+import com.google.gson.stream.JsonReader;
+import com.google.gson.stream.JsonToken;
+import java.io.EOFException;
+import java.io.IOException;
+import java.io.StringReader;
+import java.nio.ByteBuffer;
+import java.nio.charset.CharacterCodingException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+
+/**
+ * Strict JSON parsing for scene and preset files: RFC 8259 only (no comments, NaN or trailing text),
+ * duplicate keys are errors, and numbers keep their literal text so messages quote what the user wrote.
+ * Gson's JsonParser is not used directly because it silently keeps the last of two duplicate keys.
+ */
+final class JsonSource {
+    private final String name;
+
+    JsonSource(String name) {
+        this.name = name;
+    }
+
+    /** Reads a UTF-8 file (a leading byte-order mark is allowed) and parses it as one JSON object. */
+    static JsonObject readObject(Path file, JsonSource source) throws IOException {
+        String text;
+        try {
+            text = StandardCharsets.UTF_8.newDecoder().decode(ByteBuffer.wrap(Files.readAllBytes(file))).toString();
+        } catch (CharacterCodingException e) {
+            throw source.error("not valid UTF-8 text");
+        }
+        return source.parseObject(text);
+    }
+
+    String name() {
+        return name;
+    }
+
+    SceneFormatException error(String problem) {
+        return new SceneFormatException(name, problem);
+    }
+
+    /** Parses {@code text}, which must hold exactly one JSON object. */
+    JsonObject parseObject(String text) throws SceneFormatException {
+        if (text.startsWith("\uFEFF")) {
+            text = text.substring(1);
+        }
+        JsonReader reader = new JsonReader(new StringReader(text));
+        reader.setStrictness(Strictness.STRICT);
+        try {
+            if (reader.peek() != JsonToken.BEGIN_OBJECT) {
+                throw error("the file must hold one JSON object { … }, found " + describe(reader.peek()));
+            }
+            JsonElement root = parseValue(reader, "top level");
+            if (reader.peek() != JsonToken.END_DOCUMENT) {
+                throw error("unexpected text after the closing '}' (" + reader.getPath() + ")");
+            }
+            return root.getAsJsonObject();
+        } catch (EOFException e) {
+            throw error(text.isBlank() ? "the file is empty" : "the JSON ends too early");
+        } catch (SceneFormatException e) {
+            throw e;
+        } catch (IOException | IllegalStateException | NumberFormatException e) {
+            throw error("not valid JSON: " + e.getMessage(), e);
+        }
+    }
+
+    private SceneFormatException error(String problem, Throwable cause) {
+        return new SceneFormatException(name, problem, cause);
+    }
+
+    private JsonElement parseValue(JsonReader reader, String where) throws IOException {
+        switch (reader.peek()) {
+            case BEGIN_OBJECT -> {
+                JsonObject object = new JsonObject();
+                reader.beginObject();
+                while (reader.hasNext()) {
+                    String key = reader.nextName();
+                    String inner = where.equals("top level") ? key : where + "." + key;
+                    JsonElement value = parseValue(reader, inner);
+                    if (object.has(key)) {
+                        throw error("duplicate key '" + key + "' " + (where.equals("top level") ? "at top level" : "in " + where));
+                    }
+                    object.add(key, value);
+                }
+                reader.endObject();
+                return object;
+            }
+            case BEGIN_ARRAY -> {
+                JsonArray array = new JsonArray();
+                reader.beginArray();
+                while (reader.hasNext()) {
+                    array.add(parseValue(reader, where + "[" + array.size() + "]"));
+                }
+                reader.endArray();
+                return array;
+            }
+            case STRING -> {
+                return new JsonPrimitive(reader.nextString());
+            }
+            case NUMBER -> {
+                return new JsonPrimitive(new NumberLiteral(reader.nextString()));
+            }
+            case BOOLEAN -> {
+                return new JsonPrimitive(reader.nextBoolean());
+            }
+            case NULL -> {
+                reader.nextNull();
+                return JsonNull.INSTANCE;
+            }
+            default -> throw error("not valid JSON at " + reader.getPath());
+        }
+    }
+
+    private static String describe(JsonToken token) {
+        return switch (token) {
+            case BEGIN_ARRAY -> "an array";
+            case STRING -> "a string";
+            case NUMBER -> "a number";
+            case BOOLEAN -> "a boolean";
+            case NULL -> "null";
+            case END_DOCUMENT -> "nothing";
+            default -> token.toString();
+        };
+    }
+
+    /** The JSON name of an element's type, for "must be a number, got string" messages. */
+    static String typeName(JsonElement e) {
+        if (e == null || e.isJsonNull()) {
+            return "null";
+        }
+        if (e.isJsonObject()) {
+            return "object";
+        }
+        if (e.isJsonArray()) {
+            return "array";
+        }
+        JsonPrimitive p = e.getAsJsonPrimitive();
+        return p.isNumber() ? "number" : p.isBoolean() ? "boolean" : "string";
+    }
+
+    /** A JSON number kept as written; parsed to double only when asked. */
+    static final class NumberLiteral extends Number {
+        private static final long serialVersionUID = 1L;
+        private final String text;
+
+        NumberLiteral(String text) {
+            this.text = text;
+        }
+
+        @Override
+        public double doubleValue() {
+            return Double.parseDouble(text);
+        }
+
+        @Override
+        public float floatValue() {
+            return (float) doubleValue();
+        }
+
+        @Override
+        public long longValue() {
+            return (long) doubleValue();
+        }
+
+        @Override
+        public int intValue() {
+            return (int) doubleValue();
+        }
+
+        @Override
+        public String toString() {
+            return text;
+        }
+    }
+}
