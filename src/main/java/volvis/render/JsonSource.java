@@ -16,6 +16,8 @@ import java.nio.charset.CharacterCodingException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
 
 /**
  * Strict JSON parsing for scene and preset files: RFC 8259 only (no comments, NaN or trailing text),
@@ -60,8 +62,8 @@ final class JsonSource {
                 throw error("the file must hold one JSON object { … }, found " + describe(reader.peek()));
             }
             JsonElement root = parseValue(reader, "top level");
-            if (reader.peek() != JsonToken.END_DOCUMENT) {
-                throw error("unexpected text after the closing '}' (" + reader.getPath() + ")");
+            if (!atEnd(reader)) {
+                throw error("unexpected text after the closing '}'");
             }
             return root.getAsJsonObject();
         } catch (EOFException e) {
@@ -69,8 +71,24 @@ final class JsonSource {
         } catch (SceneFormatException e) {
             throw e;
         } catch (IOException | IllegalStateException | NumberFormatException e) {
-            throw error("not valid JSON: " + e.getMessage(), e);
+            throw error("not valid JSON: " + plain(e.getMessage()), e);
         }
+    }
+
+    private static boolean atEnd(JsonReader reader) {
+        try {
+            return reader.peek() == JsonToken.END_DOCUMENT;
+        } catch (IOException e) { // a second value, or garbage, after the object
+            return false;
+        }
+    }
+
+    /** Gson's message without its advice to parse leniently and its troubleshooting link. */
+    private static String plain(String gsonMessage) {
+        String first = gsonMessage == null ? "malformed input" : gsonMessage.lines().findFirst().orElse("");
+        first = first.replace("Use JsonReader.setStrictness(Strictness.LENIENT) to accept malformed JSON", "malformed JSON");
+        Matcher m = Pattern.compile(" path \\$\\.?(\\S*)").matcher(first);
+        return m.replaceFirst(mr -> mr.group(1).isEmpty() ? "" : " (near '" + mr.group(1) + "')").trim();
     }
 
     private SceneFormatException error(String problem, Throwable cause) {

@@ -9,6 +9,24 @@ import java.nio.file.Path;
  * Reads and writes SCENE.md scene files (JSON), strictly: unknown keys, duplicate keys, wrong types
  * and out-of-range values are {@link SceneFormatException}s naming the file, the key and the problem.
  * A known key the scene's mode does not read is still checked, then kept in the scene.
+ *
+ * <p>Choices where SCENE.md is silent:
+ * <ul>
+ * <li>Strict RFC 8259 JSON: no comments, trailing commas, NaN or text after the object; a key given
+ *     twice in one object is an error (plain JSON parsers keep the last one silently).</li>
+ * <li>Every number must be finite as a double (1e400 is an error, so is a non-zero number that
+ *     underflows to 0); {@code image} sides are whole numbers 1..16384 (512.0 is accepted).</li>
+ * <li>Transfer-function points out of order are an error, like points with the same value.</li>
+ * <li>{@code view}, {@code iso}, {@code lmip} and {@code shading} fields are each optional with the
+ *     SCENE.md defaults ({@code {"model": "phong"}} alone means phong with 0.1, 0.7, 0.2, 10);
+ *     {@code levoy} and {@code kniss} need every field whenever they appear, whatever the mode.</li>
+ * <li>Ranges: spacing, step, zoom and shininess &gt; 0; ka, kd, ks and the levoy/kniss radius and
+ *     gradient bounds &gt;= 0 (no upper bound); gradientMin &lt;= gradientMax; colours, opacities and
+ *     the lmip threshold in 0..1; angles and pan any finite number.</li>
+ * <li>The volume file need not exist to read the scene; loading it reports a missing file.</li>
+ * <li>Writing: keys in SCENE.md's table order, one per line, small objects and arrays inline, one
+ *     transfer-function point per line; each number the shortest decimal that reads back exactly.</li>
+ * </ul>
  */
 public final class SceneIO {
     private SceneIO() {

@@ -65,6 +65,7 @@ final class SceneWriter {
     /**
      * Relative to the scene file's folder when the volume lies below that folder's parent (so a
      * project folder can move as a whole), else absolute; '/' separates folders on every system.
+     * A relative volume path in the scene is taken relative to the working directory.
      */
     static String volumePath(Path volume, Path sceneFile) {
         Path target = volume.toAbsolutePath().normalize();
@@ -73,7 +74,7 @@ final class SceneWriter {
         }
         Path folder = sceneFile.toAbsolutePath().normalize().getParent();
         Path anchor = folder == null ? null : folder.getParent();
-        if (anchor == null || !target.startsWith(anchor) || !target.getRoot().equals(folder.getRoot())) {
+        if (anchor == null || !target.startsWith(anchor)) {
             return target.toString();
         }
         return folder.relativize(target).toString().replace(File.separatorChar, '/');

@@ -1,0 +1,107 @@
+package volvis.render;
+
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Path;
+import java.util.stream.Stream;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.Arguments;
+import org.junit.jupiter.params.provider.MethodSource;
+
+/** Bad scenes: each must fail with a message that names the file, the key and the problem. */
+class SceneIOErrorsTest {
+    private static final String V = "'volume': 'v.raw', ";
+    private static final String TF = "'transferFunction': [";
+    private static final String LEVOY = "'levoy': {'value': 1, 'radius': 2, 'opacity': 0.5, 'color': [1, 1, 1]}";
+
+    private static Arguments bad(String json, String... fragments) {
+        return Arguments.of(json, fragments);
+    }
+
+    static Stream<Arguments> badScenes() {
+        return Stream.of(
+                bad("{" + V + "'shadding': {}}", "unknown key 'shadding' at top level", "did you mean 'shading'?", "known: volume,"),
+                bad("{" + V + "'shading': {'model': 'phong', 'kx': 1}}", "unknown key 'kx' in shading", "known: model, ka"),
+                bad("{" + V + "'view': {'fov': 30}}", "unknown key 'fov' in view"),
+                bad("{" + V + TF + "{'value': 0, 'color': [0, 0, 0], 'opacity': 0},"
+                        + " {'value': 1, 'color': [1, 1, 1], 'alpha': 1}]}", "unknown key 'alpha' in transferFunction[1]"),
+                bad("{" + V + "'iso': {'level': 3}}", "unknown key 'level' in iso"),
+                bad("{" + V + "'kniss': {'value': 1, 'radius': 1, 'gradientMin': 0, 'gradientMax': 1, 'opacity': 1,"
+                        + " 'color': [1, 1, 1], 'apex': 2}}", "unknown key 'apex' in kniss"),
+                bad("{" + V + "'step': '0.5'}", "'step' must be a number, got string"),
+                bad("{" + V + "'step': null}", "'step' must be a number, got null"),
+                bad("{" + V + "'step': -1}", "'step' must be > 0, got -1"),
+                bad("{" + V + "'step': 0}", "'step' must be > 0, got 0"),
+                bad("{" + V + "'step': 1e400}", "'step' must be a finite number, got 1e400"),
+                bad("{" + V + "'view': {'azimuth': -1e999}}", "'view.azimuth' must be a finite number"),
+                bad("{" + V + TF + "{'value': 1e-400, 'color': [0, 0, 0], 'opacity': 0}]}",
+                        "'transferFunction[0].value' is too close to zero"),
+                bad("{" + V + "'image': [0, 5]}", "'image[0]' must be a whole number from 1 to 16384, got 0"),
+                bad("{" + V + "'image': [512, 512.5]}", "'image[1]' must be a whole number", "got 512.5"),
+                bad("{" + V + "'image': [20000, 512]}", "'image[0]'", "16384, got 20000"),
+                bad("{" + V + "'image': [512]}", "'image' must have 2 entries, got 1"),
+                bad("{" + V + "'image': '512x512'}", "'image' must be an array, got string"),
+                bad("{" + V + "'background': [1.5, 0, 0]}", "'background[0]' is a colour channel and must lie in 0..1, got 1.5"),
+                bad("{" + V + TF + "{'value': 0, 'color': [0, 0, 0], 'opacity': -0.1}]}",
+                        "'transferFunction[0].opacity' must lie in 0..1, got -0.1"),
+                bad("{" + V + TF + "{'value': 0, 'color': [0, 0, 0, 1], 'opacity': 0}]}",
+                        "'transferFunction[0].color' must have 3 entries, got 4"),
+                bad("{" + V + TF + "{'value': 5, 'color': [0, 0, 0], 'opacity': 0},"
+                        + " {'value': 5, 'color': [1, 1, 1], 'opacity': 1}]}",
+                        "'transferFunction[1].value' is 5, the same as point 0", "may not share a value"),
+                bad("{" + V + TF + "{'value': 900, 'color': [0, 0, 0], 'opacity': 0},"
+                        + " {'value': 800, 'color': [1, 1, 1], 'opacity': 1}]}",
+                        "'transferFunction[1].value' is 800, below point 0's 900", "sorted by increasing value"),
+                bad("{" + V + "'transferFunction': []}", "'transferFunction' needs at least one control point"),
+                bad("{" + V + TF + "{'value': 0, 'opacity': 0}]}", "missing required key 'color' in transferFunction[0]"),
+                bad("{" + V + TF + "[0, 0, 0, 0, 0]]}", "'transferFunction[0]' must be an object, got array"),
+                bad("{" + V + "'mode': 'composite', 'levoy': {'value': 1, 'opacity': 0.5, 'color': [1, 1, 1]}}",
+                        "missing required key 'radius' in levoy"),
+                bad("{" + V + "'levoy': {'value': 1, 'radius': 2, 'opacity': 1.5, 'color': [1, 1, 1]}}",
+                        "'levoy.opacity' must lie in 0..1, got 1.5"),
+                bad("{" + V + "'mode': 'levoy'}", "mode 'levoy' needs a 'levoy' object"),
+                bad("{" + V + "'mode': 'kniss', " + LEVOY + "}", "mode 'kniss' needs a 'kniss' object"),
+                bad("{" + V + "'kniss': {'value': 1, 'radius': 1, 'gradientMin': 5, 'gradientMax': 2, 'opacity': 1,"
+                        + " 'color': [1, 1, 1]}}", "'kniss.gradientMin' (5) must not exceed 'kniss.gradientMax' (2)"),
+                bad("{'spacing': [1, 1, 1]}", "missing required key 'volume' at top level"),
+                bad("{'volume': 42}", "'volume' must be a string, got number"),
+                bad("{'volume': ' '}", "'volume' must name the dataset file"),
+                bad("{" + V + "'view': {'zoom': 0}}", "'view.zoom' must be > 0, got 0"),
+                bad("{" + V + "'view': {'pan': [0]}}", "'view.pan' must have 2 entries, got 1"),
+                bad("{" + V + "'view': [0, 0]}", "'view' must be an object, got array"),
+                bad("{" + V + "'mode': 'raycast'}", "'mode'", "unknown mode 'raycast'"),
+                bad("{" + V + "'mode': 3}", "'mode' must be a string, got number"),
+                bad("{" + V + "'interpolation': 'cubic'}", "'interpolation'", "unknown interpolation 'cubic'"),
+                bad("{" + V + "'mapping': 'grey'}", "'mapping'", "unknown mapping 'grey'"),
+                bad("{" + V + "'shading': {'model': 'lambert'}}", "'shading.model'", "unknown shading model 'lambert'"),
+                bad("{" + V + "'shading': {'ks': -0.2}}", "'shading.ks' must be >= 0, got -0.2"),
+                bad("{" + V + "'shading': {'shininess': 0}}", "'shading.shininess' must be > 0, got 0"),
+                bad("{" + V + "'lmip': {'threshold': 1.2}}", "'lmip.threshold' must lie in 0..1, got 1.2"),
+                bad("{" + V + "'iso': {'refine': 'yes'}}", "'iso.refine' must be true or false, got string"),
+                bad("{" + V + "'iso': {'color': [0, 0, -1]}}", "'iso.color[2]' is a colour channel"),
+                bad("{" + V + "'spacing': [1, 0, 1]}", "'spacing[1]' must be > 0, got 0"),
+                bad("{" + V + "'spacing': [1, 1]}", "'spacing' must have 3 entries, got 2"),
+                bad("{" + V + "'step': 1, 'step': 2}", "duplicate key 'step' at top level"),
+                bad("{" + V + "'view': {'zoom': 1, 'zoom': 2}}", "duplicate key 'zoom' in view"),
+                bad("{" + V + "'step': NaN}", "not valid JSON"),
+                bad("{" + V + "'step': 1 /* half */}", "not valid JSON"),
+                bad("{" + V + "'step': 1,}", "not valid JSON"),
+                bad("{" + V + "'step': 1} {}", "unexpected text after the closing '}'"),
+                bad("[{" + V + "'step': 1}]", "must hold one JSON object", "found an array"),
+                bad("{" + V + "'step': 1", "the JSON ends too early"),
+                bad("  ", "the file is empty"));
+    }
+
+    @ParameterizedTest
+    @MethodSource("badScenes")
+    void badSceneNamesTheProblem(String json, String[] fragments) {
+        SceneFormatException e = assertThrows(SceneFormatException.class,
+                () -> SceneIO.read(json.replace('\'', '"'), Path.of("/base"), "bad.json"));
+        String message = e.getMessage();
+        assertTrue(message.startsWith("bad.json: "), message);
+        for (String fragment : fragments) {
+            assertTrue(message.contains(fragment), "expected '" + fragment + "' in: " + message);
+        }
+    }
+}
