@@ -1,0 +1,85 @@
+package volvis.cli;
+
+import java.io.IOException;
+import java.io.PrintStream;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Set;
+import org.apache.commons.math3.stat.descriptive.DescriptiveStatistics;
+import volvis.render.RaycastRenderer;
+import volvis.render.RenderOptions;
+import volvis.render.Scene;
+import volvis.render.SceneIO;
+import volvis.volume.Volume;
+import volvis.volume.VolumeIO;
+
+/**
+ * {@code volvis render SCENE.json -o OUT.png [--threads T] [--repeat N]}: renders a scene file (SCENE.md)
+ * at full quality. With {@code --repeat N} it renders once to warm up, then N timed frames, and prints
+ * one summary line; {@code -o} is then optional.
+ */
+final class RenderCommand implements Command {
+    static final String USAGE = "render SCENE.json -o OUT.png [--threads T] [--repeat N]";
+
+    @Override
+    public String name() {
+        return "render";
+    }
+
+    @Override
+    public String usage() {
+        return USAGE;
+    }
+
+    @Override
+    public int run(List<String> tokens, PrintStream out, PrintStream err) throws IOException {
+        Args args = Args.parse(tokens, Set.of("--output", "--threads", "--repeat"), Set.of(),
+                Map.of("-o", "--output"), USAGE);
+        Path sceneFile = Path.of(args.onlyPositional("SCENE.json"));
+        int threads = args.intValue("--threads", Runtime.getRuntime().availableProcessors(), 1);
+        int repeat = args.intValue("--repeat", 0, 1);
+        Path output = args.value("--output") == null ? null : Path.of(args.value("--output"));
+        if (output == null && repeat == 0) {
+            throw args.problem("missing -o OUT.png");
+        }
+        if (output != null) {
+            checkOutput(output, args);
+        }
+
+        Scene scene = SceneIO.read(Command.requireFile(sceneFile, "the scene file"));
+        Volume volume = VolumeIO.read(Command.requireFile(scene.volume(), "the volume named by " + sceneFile));
+        RaycastRenderer renderer = new RaycastRenderer(volume);
+        RenderOptions options = RenderOptions.full().withThreads(threads);
+
+        int[] frame = renderer.render(scene, options);
+        if (repeat > 0) {
+            DescriptiveStatistics millis = new DescriptiveStatistics();
+            for (int i = 0; i < repeat; i++) {
+                long start = System.nanoTime();
+                frame = renderer.render(scene, options);
+                millis.addValue((System.nanoTime() - start) / 1e6);
+            }
+            out.println(String.format(Locale.ROOT, "frames=%d median_ms=%.2f min_ms=%.2f max_ms=%.2f",
+                    repeat, millis.getPercentile(50), millis.getMin(), millis.getMax()));
+        }
+        if (output != null) {
+            ImageFiles.writePng(frame, scene.width(), scene.height(), output);
+        }
+        return 0;
+    }
+
+    /** Fails before the (possibly long) render when the PNG could not be written anyway. */
+    private static void checkOutput(Path output, Args args) throws IOException {
+        if (!output.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".png")) {
+            throw args.problem("render writes PNG files: the output name must end in .png, got " + output);
+        }
+        Path folder = output.toAbsolutePath().getParent();
+        if (folder != null && !Files.isDirectory(folder)) {
+            throw new NoSuchFileException(folder.toString(), null, "the output folder does not exist");
+        }
+    }
+}
