@@ -1,0 +1,51 @@
+package volvis.gui;
+
+import java.awt.Component;
+import java.awt.GridLayout;
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.Optional;
+import javax.imageio.ImageIO;
+import javax.swing.JLabel;
+import javax.swing.JOptionPane;
+import javax.swing.JPanel;
+import javax.swing.JSpinner;
+import javax.swing.SpinnerNumberModel;
+import volvis.render.Scene;
+
+/** Export of the current scene as a PNG at the view's size or a larger one, rendered headless. */
+public final class ImageExport {
+    private ImageExport() {
+    }
+
+    /** Asks for the image size, starting at the view's; empty when cancelled. */
+    public static Optional<int[]> askSize(Component parent, int width, int height) {
+        JSpinner w = new JSpinner(new SpinnerNumberModel(width, 1, 16384, 1));
+        JSpinner h = new JSpinner(new SpinnerNumberModel(height, 1, 16384, 1));
+        JPanel p = new JPanel(new GridLayout(0, 2, 6, 4));
+        p.add(new JLabel("Width"));
+        p.add(w);
+        p.add(new JLabel("Height"));
+        p.add(h);
+        p.add(new JLabel("(the view is " + width + " × " + height + ")"));
+        int answer = JOptionPane.showConfirmDialog(parent, p, "Export image", JOptionPane.OK_CANCEL_OPTION,
+                JOptionPane.PLAIN_MESSAGE);
+        return answer == JOptionPane.OK_OPTION ? Optional.of(new int[] {(Integer) w.getValue(), (Integer) h.getValue()})
+                : Optional.empty();
+    }
+
+    /** The scene at another image size: the same framing (pixel size scales with the shorter side). */
+    public static Scene resized(Scene s, int width, int height) {
+        return s.toBuilder().image(width, height).build();
+    }
+
+    /** Writes ARGB pixels as an RGB PNG. */
+    public static void writePng(int[] argb, int width, int height, Path file) throws IOException {
+        BufferedImage img = new BufferedImage(width, height, BufferedImage.TYPE_INT_RGB);
+        img.setRGB(0, 0, width, height, argb, 0, width);
+        if (!ImageIO.write(img, "png", file.toFile())) {
+            throw new IOException(file + ": no PNG writer available");
+        }
+    }
+}

@@ -1,0 +1,63 @@
+package volvis.gui;
+
+import java.awt.Component;
+import java.awt.GridLayout;
+import java.nio.ByteOrder;
+import java.util.List;
+import java.util.Optional;
+import javax.swing.JComboBox;
+import javax.swing.JLabel;
+import javax.swing.JOptionPane;
+import javax.swing.JPanel;
+import javax.swing.JSpinner;
+import javax.swing.SpinnerNumberModel;
+import volvis.volume.RawLayout;
+import volvis.volume.VoxelType;
+
+/** Asks for the layout of a headerless file whose name does not give it, starting from a guess. */
+public final class RawLayoutDialog {
+    private RawLayoutDialog() {
+    }
+
+    /** Shows the dialog; empty when the user cancels or the numbers do not make a layout. */
+    public static Optional<RawLayout> ask(Component parent, String fileName, long fileSize) {
+        List<RawLayout> guesses = RawLayoutGuess.fromSize(fileSize);
+        RawLayout guess = guesses.isEmpty()
+                ? new RawLayout(new int[] {2, 2, 2}, VoxelType.UINT8, ByteOrder.LITTLE_ENDIAN, 0) : guesses.get(0);
+        int[] d = guess.dims();
+        JSpinner x = spinner(d[0]);
+        JSpinner y = spinner(d[1]);
+        JSpinner z = spinner(d[2]);
+        JComboBox<VoxelType> type = new JComboBox<>(VoxelType.values());
+        type.setSelectedItem(guess.type());
+        JComboBox<String> order = new JComboBox<>(new String[] {"little-endian", "big-endian"});
+        JSpinner header = new JSpinner(new SpinnerNumberModel(0L, 0L, Math.max(0L, fileSize), 1L));
+        JPanel p = new JPanel(new GridLayout(0, 2, 6, 4));
+        p.add(new JLabel("File size"));
+        p.add(new JLabel(fileSize + " bytes"));
+        p.add(new JLabel("Width (x)"));
+        p.add(x);
+        p.add(new JLabel("Height (y)"));
+        p.add(y);
+        p.add(new JLabel("Depth (z)"));
+        p.add(z);
+        p.add(new JLabel("Voxel type"));
+        p.add(type);
+        p.add(new JLabel("Byte order"));
+        p.add(order);
+        p.add(new JLabel("Header bytes"));
+        p.add(header);
+        int answer = JOptionPane.showConfirmDialog(parent, p, "Layout of " + fileName,
+                JOptionPane.OK_CANCEL_OPTION, JOptionPane.QUESTION_MESSAGE);
+        if (answer != JOptionPane.OK_OPTION) {
+            return Optional.empty();
+        }
+        ByteOrder bo = order.getSelectedIndex() == 0 ? ByteOrder.LITTLE_ENDIAN : ByteOrder.BIG_ENDIAN;
+        return Optional.of(new RawLayout(new int[] {(Integer) x.getValue(), (Integer) y.getValue(),
+                (Integer) z.getValue()}, (VoxelType) type.getSelectedItem(), bo, (Long) header.getValue()));
+    }
+
+    private static JSpinner spinner(int value) {
+        return new JSpinner(new SpinnerNumberModel(value, 1, 1 << 16, 1));
+    }
+}

@@ -1,0 +1,134 @@
+package volvis.gui;
+
+import java.awt.BorderLayout;
+import java.awt.Dimension;
+import java.awt.FlowLayout;
+import java.awt.event.ComponentAdapter;
+import java.awt.event.ComponentEvent;
+import java.util.concurrent.CompletableFuture;
+import javax.swing.JButton;
+import javax.swing.JCheckBox;
+import javax.swing.JPanel;
+import javax.swing.SwingUtilities;
+import volvis.gui.gl.GLImageView;
+import volvis.render.Scene;
+import volvis.volume.Volume;
+
+/**
+ * The render view: the ray-cast frame drawn through JOGL with the volume's bounding box projected by
+ * the very camera that made the frame, plus the view presets. The scene's image size follows the
+ * size of the view, so a saved scene renders the picture seen here.
+ */
+public final class RaycastRendererPanel extends JPanel {
+    private static final long serialVersionUID = 1L;
+
+    private final ViewerState state;
+    private final GLImageView view = new GLImageView();
+    private final TrackballInteractor interactor;
+    private final JCheckBox showBox = new JCheckBox("Bounding box", true);
+    private Frame shown;
+
+    public RaycastRendererPanel(ViewerState state) {
+        super(new BorderLayout());
+        this.state = state;
+        this.interactor = new TrackballInteractor(state);
+        view.setPreferredSize(new Dimension(Scene.DEFAULT_SIDE, Scene.DEFAULT_SIDE));
+        view.setMinimumSize(new Dimension(64, 64));
+        view.addMouseListener(interactor);
+        view.addMouseMotionListener(interactor);
+        view.addMouseWheelListener(interactor);
+        view.addComponentListener(new ComponentAdapter() {
+            @Override
+            public void componentResized(ComponentEvent e) {
+                followViewSize();
+            }
+        });
+        add(view, BorderLayout.CENTER);
+        add(presetBar(), BorderLayout.SOUTH);
+        showBox.addActionListener(e -> updateOverlay());
+    }
+
+    private JPanel presetBar() {
+        JPanel bar = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 2));
+        for (TrackballInteractor.Preset p : TrackballInteractor.Preset.values()) {
+            String name = p.name().charAt(0) + p.name().substring(1).toLowerCase();
+            JButton b = new JButton(name);
+            b.setMargin(new java.awt.Insets(1, 4, 1, 4));
+            b.addActionListener(e -> interactor.applyPreset(p));
+            bar.add(b);
+        }
+        JButton reset = new JButton("Reset");
+        reset.setMargin(new java.awt.Insets(1, 4, 1, 4));
+        reset.addActionListener(e -> interactor.reset());
+        bar.add(reset);
+        bar.add(showBox);
+        return bar;
+    }
+
+    public TrackballInteractor interactor() {
+        return interactor;
+    }
+
+    /** The view's size in device pixels (the size frames are rendered at). */
+    public Dimension renderSize() {
+        double scale = view.getGraphicsConfiguration() == null ? 1
+                : view.getGraphicsConfiguration().getDefaultTransform().getScaleX();
+        return new Dimension(Math.max(1, (int) Math.round(view.getWidth() * scale)),
+                Math.max(1, (int) Math.round(view.getHeight() * scale)));
+    }
+
+    /** Makes the scene's image size match the view (not an undoable edit). */
+    public void followViewSize() {
+        if (!state.hasVolume() || view.getWidth() <= 0) {
+            return;
+        }
+        Dimension d = renderSize();
+        Scene s = state.scene();
+        if (s.width() != d.width || s.height() != d.height) {
+            state.update(s.toBuilder().image(d.width, d.height).build(), false);
+        }
+    }
+
+    /** Asks the window to give the view this size (e.g. a scene's image size); takes effect on pack(). */
+    public void setViewSize(int width, int height) {
+        view.setPreferredSize(new Dimension(width, height));
+    }
+
+    public void setShowBoundingBox(boolean show) {
+        showBox.setSelected(show);
+        updateOverlay();
+    }
+
+    /** Shows a finished frame. */
+    public void show(Frame frame) {
+        shown = frame;
+        view.setImage(frame.argb(), frame.width(), frame.height());
+        updateOverlay();
+    }
+
+    /** The frame on screen, or null. */
+    public Frame shownFrame() {
+        return shown;
+    }
+
+    /** The pixels of the next display of the view (GL read-back); completes off the event thread. */
+    public CompletableFuture<int[]> captureView() {
+        return view.readBackNextFrame();
+    }
+
+    private void updateOverlay() {
+        if (shown == null || !state.hasVolume() || !showBox.isSelected()) {
+            view.setLines(new float[0]);
+            return;
+        }
+        Scene s = shown.scene();
+        Volume v = s.applySpacing(state.volume());
+        double[] ext = {v.extent(0), v.extent(1), v.extent(2)};
+        view.setLines(new OrthoCamera(s.view(), ext, s.width(), s.height()).boxEdges(ext));
+    }
+
+    /** Re-runs the overlay on the event thread (e.g. after the spacing changed). */
+    public void refreshOverlay() {
+        SwingUtilities.invokeLater(this::updateOverlay);
+    }
+}

@@ -1,0 +1,110 @@
+package volvis.gui;
+
+import java.util.concurrent.CancellationException;
+import java.util.function.Consumer;
+import javax.swing.SwingUtilities;
+import volvis.render.RenderOptions;
+import volvis.render.Scene;
+import volvis.volume.Volume;
+
+/**
+ * The single background render thread. Each request replaces the one waiting and cancels the frame
+ * in flight, so the newest scene is always the next one drawn. Results and errors reach their
+ * consumers on the Swing event thread.
+ */
+public final class RenderWorker implements AutoCloseable {
+    private record Request(Volume volume, Scene scene, RenderOptions options, boolean interactive) {
+    }
+
+    private final FrameRenderer renderer;
+    private final Consumer<Frame> onFrame;
+    private final Consumer<String> onError;
+    private final Thread thread;
+    private Request pending;
+    private boolean busy;
+    private boolean closed;
+
+    public RenderWorker(FrameRenderer renderer, Consumer<Frame> onFrame, Consumer<String> onError) {
+        this.renderer = renderer;
+        this.onFrame = onFrame;
+        this.onError = onError;
+        this.thread = new Thread(this::loop, "volvis-render");
+        thread.setDaemon(true);
+        thread.start();
+    }
+
+    /** Asks for a frame; cancels whatever is being rendered. */
+    public synchronized void request(Volume volume, Scene scene, RenderOptions options, boolean interactive) {
+        pending = new Request(volume, scene, options, interactive);
+        notifyAll();
+    }
+
+    /** Whether a frame is being rendered or waiting. */
+    public synchronized boolean isBusy() {
+        return busy || pending != null;
+    }
+
+    /** Waits (at most {@code timeoutMillis}) until no frame is waiting or in flight; true when idle. */
+    public synchronized boolean awaitIdle(long timeoutMillis) throws InterruptedException {
+        long end = System.currentTimeMillis() + timeoutMillis;
+        while (busy || pending != null) {
+            long left = end - System.currentTimeMillis();
+            if (left <= 0) {
+                return false;
+            }
+            wait(left);
+        }
+        return true;
+    }
+
+    private synchronized boolean newerRequestWaiting() {
+        return pending != null || closed;
+    }
+
+    private synchronized Request take() throws InterruptedException {
+        busy = false;
+        notifyAll();
+        while (pending == null && !closed) {
+            wait();
+        }
+        if (closed) {
+            return null;
+        }
+        Request r = pending;
+        pending = null;
+        busy = true;
+        return r;
+    }
+
+    private void loop() {
+        try {
+            Request r;
+            while ((r = take()) != null) {
+                render(r);
+            }
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    private void render(Request r) {
+        long start = System.nanoTime();
+        try {
+            int[] argb = renderer.render(r.volume(), r.scene(), r.options(), this::newerRequestWaiting);
+            long ms = (System.nanoTime() - start) / 1_000_000;
+            Frame f = new Frame(argb, r.scene(), r.options(), r.interactive(), ms);
+            SwingUtilities.invokeLater(() -> onFrame.accept(f));
+        } catch (CancellationException e) {
+            // a newer request replaced this frame
+        } catch (RuntimeException | OutOfMemoryError e) {
+            String msg = e.getMessage() != null ? e.getMessage() : e.getClass().getSimpleName();
+            SwingUtilities.invokeLater(() -> onError.accept(msg));
+        }
+    }
+
+    @Override
+    public synchronized void close() {
+        closed = true;
+        notifyAll();
+    }
+}

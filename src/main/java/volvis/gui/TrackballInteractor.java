@@ -1,0 +1,133 @@
+package volvis.gui;
+
+import java.awt.event.MouseAdapter;
+import java.awt.event.MouseEvent;
+import java.awt.event.MouseWheelEvent;
+import javax.swing.SwingUtilities;
+import org.apache.commons.math3.geometry.euclidean.threed.Rotation;
+import org.apache.commons.math3.geometry.euclidean.threed.RotationConvention;
+import org.apache.commons.math3.geometry.euclidean.threed.Vector3D;
+import volvis.render.Scene;
+import volvis.render.View;
+import volvis.volume.Volume;
+
+/**
+ * Mouse control of the view: left drag turns the volume about the screen axes (composed as
+ * rotations of the camera basis and converted back to azimuth, elevation and roll), the wheel zooms,
+ * right or middle drag pans. Frames during a drag are interactive; the release asks for a full one.
+ */
+public final class TrackballInteractor extends MouseAdapter {
+    /** Degrees of turn per pixel dragged. */
+    private static final double DEGREES_PER_PIXEL = 0.4;
+    private static final double ZOOM_PER_NOTCH = 1.1;
+
+    /** The named view presets: where the viewer stands. */
+    public enum Preset {
+        FRONT(0, 0), BACK(180, 0), LEFT(-90, 0), RIGHT(90, 0), TOP(0, 90), BOTTOM(0, -90);
+
+        final double azimuth;
+        final double elevation;
+
+        Preset(double azimuth, double elevation) {
+            this.azimuth = azimuth;
+            this.elevation = elevation;
+        }
+
+        public View view() {
+            return new View(azimuth, elevation, 0, 1, 0, 0);
+        }
+    }
+
+    private final ViewerState state;
+    private int lastX;
+    private int lastY;
+    private boolean dragging;
+
+    public TrackballInteractor(ViewerState state) {
+        this.state = state;
+    }
+
+    /** The view after dragging by (dx, dy) pixels from {@code view}. */
+    public static View rotated(View view, double dx, double dy) {
+        OrthoCamera cam = new OrthoCamera(view, new double[] {1, 1, 1}, 1, 1);
+        Vector3D u = cam.u();
+        Vector3D v = cam.v();
+        Vector3D w = cam.w();
+        // turning the volume right moves the camera left (W towards -U, about V);
+        // dragging down lifts the camera (W towards +V, about U)
+        Rotation aboutV = new Rotation(v, Math.toRadians(-dx * DEGREES_PER_PIXEL), RotationConvention.VECTOR_OPERATOR);
+        Vector3D u1 = aboutV.applyTo(u);
+        Rotation aboutU = new Rotation(u1, Math.toRadians(-dy * DEGREES_PER_PIXEL), RotationConvention.VECTOR_OPERATOR);
+        Rotation turn = aboutU.compose(aboutV, RotationConvention.VECTOR_OPERATOR);
+        return OrthoCamera.viewFromBasis(turn.applyTo(u), turn.applyTo(w), view);
+    }
+
+    /** The view after panning by (dx, dy) pixels: the content follows the mouse. */
+    public static View panned(View view, double pixelSize, double dx, double dy) {
+        return new View(view.azimuth(), view.elevation(), view.roll(), view.zoom(),
+                view.panX() - dx * pixelSize, view.panY() + dy * pixelSize);
+    }
+
+    public void applyPreset(Preset p) {
+        if (state.hasVolume()) {
+            state.update(state.scene().toBuilder().view(p.view()).build(), false);
+        }
+    }
+
+    public void reset() {
+        applyPreset(Preset.FRONT);
+    }
+
+    @Override
+    public void mousePressed(MouseEvent e) {
+        lastX = e.getX();
+        lastY = e.getY();
+        dragging = true;
+    }
+
+    @Override
+    public void mouseDragged(MouseEvent e) {
+        if (!dragging || !state.hasVolume()) {
+            return;
+        }
+        int dx = e.getX() - lastX;
+        int dy = e.getY() - lastY;
+        lastX = e.getX();
+        lastY = e.getY();
+        Scene s = state.scene();
+        View next;
+        if (SwingUtilities.isLeftMouseButton(e) && !e.isShiftDown()) {
+            next = rotated(s.view(), dx, dy);
+        } else {
+            next = panned(s.view(), pixelSize(s), dx, dy);
+        }
+        state.update(s.toBuilder().view(next).build(), true);
+    }
+
+    @Override
+    public void mouseReleased(MouseEvent e) {
+        if (dragging) {
+            dragging = false;
+            state.refine();
+        }
+    }
+
+    @Override
+    public void mouseWheelMoved(MouseWheelEvent e) {
+        if (!state.hasVolume()) {
+            return;
+        }
+        Scene s = state.scene();
+        View v = s.view();
+        double zoom = v.zoom() * Math.pow(ZOOM_PER_NOTCH, -e.getPreciseWheelRotation());
+        zoom = Math.max(0.05, Math.min(100, zoom));
+        state.update(s.toBuilder().view(new View(v.azimuth(), v.elevation(), v.roll(), zoom, v.panX(), v.panY()))
+                .build(), false);
+    }
+
+    private double pixelSize(Scene s) {
+        Volume vol = state.spacedVolume();
+        double[] ext = {vol.extent(0), vol.extent(1), vol.extent(2)};
+        return new OrthoCamera(s.view(), ext, s.width(), s.height()).pixelSize();
+    }
+}

@@ -1,0 +1,343 @@
+package volvis.gui;
+
+import java.awt.BorderLayout;
+import java.awt.Dimension;
+import java.awt.event.KeyEvent;
+import java.awt.event.WindowAdapter;
+import java.awt.event.WindowEvent;
+import java.lang.reflect.InvocationTargetException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Locale;
+import java.util.Optional;
+import java.util.concurrent.CompletableFuture;
+import javax.swing.JFileChooser;
+import javax.swing.JFrame;
+import javax.swing.JLabel;
+import javax.swing.JOptionPane;
+import javax.swing.JPanel;
+import javax.swing.JProgressBar;
+import javax.swing.JSplitPane;
+import javax.swing.JTabbedPane;
+import javax.swing.SwingUtilities;
+import javax.swing.WindowConstants;
+import volvis.render.Mode;
+import volvis.render.Scene;
+import volvis.render.SceneIO;
+import volvis.volume.RawLayout;
+import volvis.volume.Volume;
+
+/**
+ * The desktop application: the render view on the left, the Load, Raycaster, Transfer function and
+ * 2D transfer function tabs on the right. It wires the model to the render worker; panels only edit
+ * the model. {@code main(args)}: args[0], where given, is a volume file or a {@code .json} scene.
+ */
+public final class VolVisApplication {
+    private final ViewerState state = new ViewerState();
+    private final InteractiveSettings interactive = new InteractiveSettings();
+    private final JFrame frame = new JFrame("VolVis");
+    private final JLabel status = new JLabel(" ");
+    private final JProgressBar progress = new JProgressBar();
+    private final RecentFiles recent = RecentFiles.forUser();
+    private final RaycastRendererPanel renderPanel;
+    private final RaycasterPanel raycasterPanel;
+    private final TransferFunctionPanel tfPanel;
+    private final TransferFunction2DPanel tf2dPanel;
+    private final JTabbedPane tabs = new JTabbedPane();
+    private final VolumeLoader loader;
+    private final RenderWorker worker;
+    private final AppMenus menus;
+    private int busyCount;
+
+    /** Builds the window (on the event thread) with the given frame renderer. */
+    public VolVisApplication(FrameRenderer renderer) {
+        loader = new VolumeLoader(this::showError, this::busy);
+        worker = new RenderWorker(renderer, this::frameDone, m -> status.setText("Rendering failed: " + m));
+        renderPanel = new RaycastRendererPanel(state);
+        raycasterPanel = new RaycasterPanel(state, interactive);
+        tfPanel = new TransferFunctionPanel(state, this::showError);
+        tf2dPanel = new TransferFunction2DPanel(state, this::busy);
+        tabs.addTab("Load", new LoadPanel(state, this::chooseVolume, this::chooseScene));
+        tabs.addTab("Raycaster", raycasterPanel);
+        tabs.addTab("Transfer function", tfPanel);
+        tabs.addTab("2D transfer function", tf2dPanel);
+        tabs.addChangeListener(e -> {
+            if (tabs.getSelectedComponent() == tf2dPanel) {
+                tf2dPanel.ensureHistogram();
+            }
+        });
+        menus = new AppMenus(this);
+        state.addListener(this::requestFrame);
+        JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, renderPanel, tabs);
+        split.setResizeWeight(1);
+        JPanel bottom = new JPanel(new BorderLayout(6, 0));
+        progress.setPreferredSize(new Dimension(160, 14));
+        progress.setVisible(false);
+        bottom.add(status, BorderLayout.CENTER);
+        bottom.add(progress, BorderLayout.EAST);
+        frame.setJMenuBar(menus.build());
+        frame.getContentPane().add(split, BorderLayout.CENTER);
+        frame.getContentPane().add(bottom, BorderLayout.SOUTH);
+        frame.setDefaultCloseOperation(WindowConstants.DO_NOTHING_ON_CLOSE);
+        frame.addWindowListener(new WindowAdapter() {
+            @Override
+            public void windowClosing(WindowEvent e) {
+                quit();
+            }
+        });
+        frame.pack();
+        frame.setLocationByPlatform(true);
+    }
+
+    /** Starts the application; args[0], if any, is a volume or a scene to open. */
+    public static void main(String[] args) {
+        launch(args);
+    }
+
+    /** Starts the application on the event thread and returns it (for tests and the CLI). */
+    public static VolVisApplication launch(String[] args) {
+        ErrorDialogs.install();
+        VolVisApplication[] app = new VolVisApplication[1];
+        try {
+            SwingUtilities.invokeAndWait(() -> {
+                app[0] = new VolVisApplication(FrameRenderer.raycaster());
+                app[0].frame.setVisible(true);
+                if (args.length > 0) {
+                    app[0].open(Path.of(args[0]));
+                }
+            });
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        } catch (InvocationTargetException e) {
+            throw new IllegalStateException("the window could not be created: " + e.getCause().getMessage(), e);
+        }
+        return app[0];
+    }
+
+    public ViewerState state() {
+        return state;
+    }
+
+    public JFrame frame() {
+        return frame;
+    }
+
+    public RaycastRendererPanel renderPanel() {
+        return renderPanel;
+    }
+
+    public RaycasterPanel raycasterPanel() {
+        return raycasterPanel;
+    }
+
+    public TransferFunctionPanel transferFunctionPanel() {
+        return tfPanel;
+    }
+
+    public TransferFunction2DPanel transferFunction2DPanel() {
+        return tf2dPanel;
+    }
+
+    public JTabbedPane tabs() {
+        return tabs;
+    }
+
+    public RenderWorker worker() {
+        return worker;
+    }
+
+    RecentFiles recent() {
+        return recent;
+    }
+
+    /** Opens a scene ({@code .json}) or a volume, asking for the layout of an unnamed raw file. */
+    public CompletableFuture<VolumeLoader.Loaded> open(Path file) {
+        return file.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".json") ? openScene(file)
+                : openVolume(file);
+    }
+
+    public CompletableFuture<VolumeLoader.Loaded> openVolume(Path file) {
+        Optional<RawLayout> layout = Optional.empty();
+        if (VolumeLoader.needsLayout(file)) {
+            long size;
+            try {
+                size = Files.size(file);
+            } catch (java.io.IOException e) {
+                showError(file + ": cannot be read (" + e.getMessage() + ")");
+                return CompletableFuture.failedFuture(e);
+            }
+            layout = RawLayoutDialog.ask(frame, file.getFileName().toString(), size);
+            if (layout.isEmpty()) {
+                return CompletableFuture.failedFuture(new java.util.concurrent.CancellationException());
+            }
+        }
+        status.setText("Loading " + file.getFileName() + "…");
+        Scene previous = state.scene();
+        Dimension d = renderPanel.renderSize();
+        return loader.loadVolume(file, layout, v -> SceneDefaults.forVolume(v, file, previous, d.width, d.height))
+                .thenApply(this::loaded);
+    }
+
+    public CompletableFuture<VolumeLoader.Loaded> openScene(Path file) {
+        status.setText("Loading scene " + file.getFileName() + "…");
+        return loader.loadScene(file).thenApply(l -> {
+            renderPanel.setViewSize(l.scene().width(), l.scene().height());
+            frame.pack();
+            return loaded(new VolumeLoader.Loaded(l.volume(), l.file(), l.format(), l.scene()));
+        });
+    }
+
+    private VolumeLoader.Loaded loaded(VolumeLoader.Loaded l) {
+        state.setVolume(l.volume(), l.file(), l.format(), l.scene());
+        recent.add(l.file());
+        menus.refreshRecent();
+        frame.setTitle("VolVis — " + l.volume().name());
+        status.setText("Loaded " + l.volume());
+        renderPanel.followViewSize();
+        return l;
+    }
+
+    /** Writes the scene shown (the view's size, the current mode's keys) to a file. */
+    public void saveScene(Path file) throws java.io.IOException {
+        SceneIO.write(state.scene(), file);
+        recent.add(file);
+        menus.refreshRecent();
+    }
+
+    void chooseVolume() {
+        JFileChooser fc = new JFileChooser(startFolder().toFile());
+        if (fc.showOpenDialog(frame) == JFileChooser.APPROVE_OPTION) {
+            openVolume(fc.getSelectedFile().toPath());
+        }
+    }
+
+    void chooseScene() {
+        JFileChooser fc = new JFileChooser(startFolder().toFile());
+        fc.setFileFilter(new javax.swing.filechooser.FileNameExtensionFilter("Scene (JSON)", "json"));
+        if (fc.showOpenDialog(frame) == JFileChooser.APPROVE_OPTION) {
+            openScene(fc.getSelectedFile().toPath());
+        }
+    }
+
+    void chooseSaveScene() {
+        if (!state.hasVolume()) {
+            return;
+        }
+        JFileChooser fc = new JFileChooser(startFolder().toFile());
+        if (fc.showSaveDialog(frame) == JFileChooser.APPROVE_OPTION) {
+            Path p = withExtension(fc.getSelectedFile().toPath(), ".json");
+            try {
+                saveScene(p);
+                status.setText("Saved " + p);
+            } catch (java.io.IOException | RuntimeException e) {
+                showError(VolumeLoader.message(e));
+            }
+        }
+    }
+
+    void chooseExport() {
+        if (!state.hasVolume()) {
+            return;
+        }
+        Scene s = state.scene();
+        Optional<int[]> size = ImageExport.askSize(frame, s.width(), s.height());
+        if (size.isEmpty()) {
+            return;
+        }
+        JFileChooser fc = new JFileChooser(startFolder().toFile());
+        if (fc.showSaveDialog(frame) != JFileChooser.APPROVE_OPTION) {
+            return;
+        }
+        Path p = withExtension(fc.getSelectedFile().toPath(), ".png");
+        Scene big = ImageExport.resized(s, size.get()[0], size.get()[1]);
+        Volume v = state.spacedVolume();
+        busy(true);
+        CompletableFuture.runAsync(() -> {
+            try {
+                int[] argb = new volvis.render.RaycastRenderer(v).render(big, volvis.render.RenderOptions.full());
+                ImageExport.writePng(argb, big.width(), big.height(), p);
+                SwingUtilities.invokeLater(() -> status.setText("Exported " + p));
+            } catch (java.io.IOException | RuntimeException e) {
+                SwingUtilities.invokeLater(() -> showError("Export failed: " + VolumeLoader.message(e)));
+            } finally {
+                SwingUtilities.invokeLater(() -> busy(false));
+            }
+        });
+    }
+
+    void quit() {
+        worker.close();
+        frame.dispose();
+    }
+
+    private Path startFolder() {
+        return state.file() != null && state.file().toAbsolutePath().getParent() != null
+                ? state.file().toAbsolutePath().getParent() : Path.of(".").toAbsolutePath();
+    }
+
+    private static Path withExtension(Path p, String ext) {
+        return p.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(ext) ? p
+                : p.resolveSibling(p.getFileName() + ext);
+    }
+
+    private void requestFrame(ViewerState st, ViewerState.Change change, boolean dragging) {
+        if (!st.hasVolume()) {
+            return;
+        }
+        Scene s = st.scene();
+        Volume v = st.spacedVolume();
+        if (needsGradients(s) && !v.hasGradients()) {
+            status.setText("Computing gradients…");
+            busy(true);
+            CompletableFuture.runAsync(v::gradients).whenComplete((r, e) -> SwingUtilities.invokeLater(() -> {
+                busy(false);
+                if (v == st.spacedVolume()) {
+                    worker.request(v, st.scene(), interactive.options(false), false);
+                }
+            }));
+            return;
+        }
+        worker.request(v, s, interactive.options(dragging), dragging);
+    }
+
+    static boolean needsGradients(Scene s) {
+        return s.mode() == Mode.LEVOY || s.mode() == Mode.KNISS
+                || (s.shading().enabled() && (s.mode() == Mode.COMPOSITE || s.mode() == Mode.ISOSURFACE));
+    }
+
+    private void frameDone(Frame f) {
+        renderPanel.show(f);
+        raycasterPanel.showTiming(f);
+        if (busyCount == 0) {
+            status.setText(String.format(Locale.ROOT, "%s, %d×%d, %d ms", f.scene().mode().key(), f.width(),
+                    f.height(), f.millis()));
+        }
+    }
+
+    private void busy(boolean on) {
+        busyCount = Math.max(0, busyCount + (on ? 1 : -1));
+        progress.setIndeterminate(busyCount > 0);
+        progress.setVisible(busyCount > 0);
+    }
+
+    void showError(String message) {
+        status.setText(message);
+        JOptionPane.showMessageDialog(frame, message, "VolVis", JOptionPane.ERROR_MESSAGE);
+    }
+
+    void undo() {
+        state.undoTf();
+    }
+
+    void redo() {
+        state.redoTf();
+    }
+
+    static int menuKey() {
+        return java.awt.Toolkit.getDefaultToolkit().getMenuShortcutKeyMaskEx();
+    }
+
+    static int key(char c) {
+        return KeyEvent.getExtendedKeyCodeForChar(c);
+    }
+}
