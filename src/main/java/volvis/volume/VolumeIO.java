@@ -6,29 +6,139 @@ import java.io.OutputStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Locale;
+import java.util.Optional;
+import java.util.Set;
 
 /**
- * The one entry point for reading and writing volume files. The reader is chosen by content and
- * extension; every reader validates the whole header against the file size before allocating.
+ * The one entry point for reading and writing volume files. The reader is chosen by content first
+ * (AVS {@code # AVS}, NRRD magic, MetaImage keys), then by extension ({@code .fld}, {@code .raw},
+ * {@code .dat}, {@code .mhd}/{@code .mha}, {@code .nrrd}/{@code .nhdr}). Every reader validates the whole
+ * header against the file size before allocating, and reports a bad file as a
+ * {@link VolumeFormatException} naming the file, the field and what was expected.
+ *
+ * <p>Formats: AVS field files ({@code data=byte|short}, short little-endian and unsigned); headerless
+ * {@code .raw} with the layout in the name ({@code name_256x256x128_uint16.raw}, type inferred from the
+ * size when missing, {@code _be} for big-endian) or given by {@link #readRaw}; TU Wien {@code .dat};
+ * MetaImage; NRRD (raw and gzip). Types other than 8/16-bit unsigned are mapped onto 8/16 bits and the
+ * mapping is kept in {@link Volume#mapping()}. The volume's name is the file name.
  */
 public final class VolumeIO {
+    private static final Set<String> METAIMAGE_KEYS = Set.of("objecttype", "objectsubtype", "ndims", "dimsize",
+            "elementtype", "comment", "transformmatrix", "offset", "headersize", "binarydata", "elementspacing",
+            "elementdatafile", "binarydatabyteordermsb", "elementbyteordermsb", "compresseddata", "elementnumberofchannels");
+
     private VolumeIO() {
+    }
+
+    /**
+     * Options for {@link #read(Path, ReadOptions)}.
+     *
+     * @param ignoreChannelCount read MetaImage data as one channel whatever {@code ElementNumberOfChannels}
+     *                           claims: for headers that claim several channels over data holding one value
+     *                           per voxel (such as the Teddybear sample); the size must then fit one channel
+     */
+    public record ReadOptions(boolean ignoreChannelCount) {
+        public static final ReadOptions DEFAULT = new ReadOptions(false);
+
+        /** Options that read a MetaImage file as one channel per voxel. */
+        public static ReadOptions singleChannel() {
+            return new ReadOptions(true);
+        }
     }
 
     /** Reads a volume, choosing the format from the file's content and extension. */
     public static Volume read(Path file) throws IOException {
-        throw new VolumeFormatException(file, "no reader for this format yet");
+        return read(file, ReadOptions.DEFAULT);
     }
 
-    /** Reads a headerless file with the given layout. */
+    /** Reads a volume with options (see {@link ReadOptions}); the format is chosen as by {@link #read(Path)}. */
+    public static Volume read(Path file, ReadOptions options) throws IOException {
+        return switch (detectFormat(file)) {
+            case FLD -> FldReader.read(file);
+            case RAW -> RawReader.readByName(file);
+            case DAT -> DatReader.read(file);
+            case METAIMAGE -> MetaImageReader.read(file, options);
+            case NRRD -> NrrdReader.read(file);
+        };
+    }
+
+    /** Reads a headerless file with the given layout; the file must hold exactly the header and the voxels. */
     public static Volume readRaw(Path file, RawLayout layout) throws IOException {
-        throw new VolumeFormatException(file, "no raw reader yet");
+        requireFile(file);
+        return RawReader.read(file, layout);
     }
 
     /** The format {@link #read} would use for this file. */
     public static VolumeFormat detectFormat(Path file) throws IOException {
-        throw new VolumeFormatException(file, "unknown format");
+        requireFile(file);
+        byte[] head = HeaderFields.readPrefix(file, 512);
+        String text = new String(head, StandardCharsets.ISO_8859_1);
+        if (FldReader.hasMagic(head)) {
+            return VolumeFormat.FLD;
+        }
+        if (text.startsWith(NrrdReader.MAGIC)) {
+            return VolumeFormat.NRRD;
+        }
+        if (looksLikeMetaImage(text)) {
+            return VolumeFormat.METAIMAGE;
+        }
+        String name = file.getFileName().toString();
+        String ext = name.contains(".") ? name.substring(name.lastIndexOf('.') + 1).toLowerCase(Locale.ROOT) : "";
+        switch (ext) {
+            case "fld" -> { return VolumeFormat.FLD; }
+            case "nrrd", "nhdr" -> { return VolumeFormat.NRRD; }
+            case "mhd", "mha" -> { return VolumeFormat.METAIMAGE; }
+            case "dat" -> { return VolumeFormat.DAT; }
+            case "raw" -> { return VolumeFormat.RAW; }
+            default -> { }
+        }
+        if (DatReader.looksLikeDat(head, Files.size(file))) {
+            return VolumeFormat.DAT;
+        }
+        if (RawNames.parse(name).dims() != null) {
+            return VolumeFormat.RAW;
+        }
+        throw new VolumeFormatException(file, "unknown format: expected an AVS .fld, .raw (dims in the name), TU Wien .dat,"
+                + " MetaImage .mhd/.mha or NRRD .nrrd/.nhdr file");
+    }
+
+    /**
+     * The layout a file name gives, as in {@code carp_256x256x512_uint16.raw} or {@code head_128x128x112.raw}
+     * (then the type is uint8 or uint16 when the file size fits exactly one of them); {@code _be}/{@code _le}
+     * tokens choose the byte order (default little-endian). Empty when the name gives no complete layout.
+     */
+    public static Optional<RawLayout> layoutFromName(Path file) {
+        return Optional.ofNullable(RawNames.layout(file));
+    }
+
+    /**
+     * Candidate layouts for a headerless file, most plausible first (at most a dozen): the name's layout,
+     * dims found in a small leading header (3 × uint16 or 3 × int32) that explain the size, cubes, square
+     * power-of-two slices, and cubes after a short header. All little-endian; for a raw-file dialog.
+     */
+    public static List<RawLayout> guessRawLayouts(Path file) throws IOException {
+        requireFile(file);
+        return RawNames.guesses(file);
+    }
+
+    private static void requireFile(Path file) throws VolumeFormatException {
+        if (!Files.isRegularFile(file)) {
+            throw new VolumeFormatException(file, Files.exists(file) ? "not a regular file" : "file not found");
+        }
+    }
+
+    private static boolean looksLikeMetaImage(String text) {
+        for (String line : text.split("\n")) {
+            String t = line.trim();
+            if (t.isEmpty()) {
+                continue;
+            }
+            int eq = t.indexOf('=');
+            return eq > 0 && METAIMAGE_KEYS.contains(t.substring(0, eq).trim().toLowerCase(Locale.ROOT));
+        }
+        return false;
     }
 
     /**

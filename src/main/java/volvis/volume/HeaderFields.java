@@ -1,0 +1,173 @@
+package volvis.volume;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.LinkedHashMap;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Optional;
+
+/**
+ * The key/value fields of a text header (AVS, MetaImage, NRRD), with typed getters whose errors name
+ * the file, the field, its line and what was expected. Keys are matched case-insensitively.
+ */
+final class HeaderFields {
+    private record Entry(String key, String value, int line) {
+    }
+
+    private final Path file;
+    private final Map<String, Entry> entries = new LinkedHashMap<>();
+
+    HeaderFields(Path file) {
+        this.file = file;
+    }
+
+    Path file() {
+        return file;
+    }
+
+    /** Adds a field; a repeated key is an error (two different values would be ambiguous). */
+    void put(String key, String value, int line) throws VolumeFormatException {
+        Entry old = entries.putIfAbsent(norm(key), new Entry(key, value, line));
+        if (old != null) {
+            throw new VolumeFormatException(file, "field '" + key + "' appears twice (lines " + old.line + " and " + line + ")");
+        }
+    }
+
+    boolean has(String key) {
+        return entries.containsKey(norm(key));
+    }
+
+    Optional<String> optional(String key) {
+        Entry e = entries.get(norm(key));
+        return e == null ? Optional.empty() : Optional.of(e.value);
+    }
+
+    String require(String key, String expected) throws VolumeFormatException {
+        Entry e = entries.get(norm(key));
+        if (e == null) {
+            throw new VolumeFormatException(file, "missing field '" + key + "' (expected " + expected + ")");
+        }
+        return e.value;
+    }
+
+    int requireInt(String key) throws VolumeFormatException {
+        return parseInt(key, require(key, "an integer"));
+    }
+
+    /** Exactly {@code count} positive integers, e.g. dimensions. */
+    int[] requirePositiveInts(String key, int count) throws VolumeFormatException {
+        String[] parts = tokens(require(key, count + " positive integers"));
+        String expected = "expected " + count + " positive integers";
+        if (parts.length != count) {
+            throw error(key, expected + ", got " + parts.length + " values");
+        }
+        int[] out = new int[count];
+        for (int i = 0; i < count; i++) {
+            out[i] = parseInt(key, parts[i]);
+            if (out[i] <= 0) {
+                throw error(key, expected + ", got " + out[i]);
+            }
+        }
+        return out;
+    }
+
+    /** Exactly {@code count} finite numbers, or empty when the field is absent. */
+    Optional<double[]> optionalDoubles(String key, int count) throws VolumeFormatException {
+        Optional<String> v = optional(key);
+        if (v.isEmpty()) {
+            return Optional.empty();
+        }
+        String[] parts = tokens(v.get());
+        if (parts.length != count) {
+            throw error(key, "expected " + count + " numbers, got " + parts.length + " values");
+        }
+        double[] out = new double[count];
+        for (int i = 0; i < count; i++) {
+            out[i] = parseDouble(key, parts[i]);
+        }
+        return Optional.of(out);
+    }
+
+    int parseInt(String key, String text) throws VolumeFormatException {
+        try {
+            return Integer.parseInt(text.trim());
+        } catch (NumberFormatException e) {
+            throw error(key, "expected an integer, got '" + text.trim() + "'");
+        }
+    }
+
+    long parseLong(String key, String text) throws VolumeFormatException {
+        try {
+            return Long.parseLong(text.trim());
+        } catch (NumberFormatException e) {
+            throw error(key, "expected an integer, got '" + text.trim() + "'");
+        }
+    }
+
+    double parseDouble(String key, String text) throws VolumeFormatException {
+        try {
+            double d = Double.parseDouble(text.trim());
+            if (Double.isFinite(d)) {
+                return d;
+            }
+        } catch (NumberFormatException e) {
+            // reported below
+        }
+        throw error(key, "expected a finite number, got '" + text.trim() + "'");
+    }
+
+    /** True/False (MetaImage style; also 1/0 and yes/no). */
+    boolean optionalBoolean(String key, boolean fallback) throws VolumeFormatException {
+        Optional<String> v = optional(key);
+        if (v.isEmpty()) {
+            return fallback;
+        }
+        return switch (v.get().trim().toLowerCase(Locale.ROOT)) {
+            case "true", "1", "yes" -> true;
+            case "false", "0", "no" -> false;
+            default -> throw error(key, "expected True or False, got '" + v.get().trim() + "'");
+        };
+    }
+
+    /** An error about one field, naming its line. */
+    VolumeFormatException error(String key, String problem) {
+        Entry e = entries.get(norm(key));
+        String where = e == null ? "field '" + key + "'" : "field '" + e.key + "' (line " + e.line + ")";
+        return new VolumeFormatException(file, where + ": " + problem);
+    }
+
+    static String[] tokens(String value) {
+        String t = value.trim();
+        return t.isEmpty() ? new String[0] : t.split("\\s+");
+    }
+
+    private static String norm(String key) {
+        return key.trim().toLowerCase(Locale.ROOT);
+    }
+
+    /** The voxel count of {@code dims}, refusing counts beyond what a Java array holds (before any allocation). */
+    static long voxelCount(Path file, int[] dims) throws VolumeFormatException {
+        long limit = Integer.MAX_VALUE - 8;
+        long n = (long) dims[0] * dims[1]; // below 2^62: no overflow
+        if (n > limit || n * dims[2] > limit) {
+            throw new VolumeFormatException(file, "dims " + dimsText(dims) + " give "
+                    + java.math.BigInteger.valueOf(n).multiply(java.math.BigInteger.valueOf(dims[2]))
+                    + " voxels, more than the largest supported volume (" + limit + " voxels)");
+        }
+        return n * dims[2];
+    }
+
+    static String dimsText(int[] dims) {
+        return dims[0] + "x" + dims[1] + "x" + dims[2];
+    }
+
+    /** The first {@code max} bytes of a file (fewer if it is shorter). */
+    static byte[] readPrefix(Path file, int max) throws IOException {
+        try (InputStream in = Files.newInputStream(file)) {
+            return in.readNBytes(max);
+        }
+    }
+}

@@ -1,0 +1,161 @@
+package volvis.volume;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Locale;
+import java.util.Set;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+
+/**
+ * Layouts from file names, as public volume collections name them: {@code carp_256x256x512_uint16.raw},
+ * {@code head_128x128x112.raw}, optionally with a byte-order token ({@code _be}, {@code _le}); and
+ * candidate layouts guessed from a file's size for the GUI's raw dialog.
+ */
+final class RawNames {
+    private static final Pattern DIMS = Pattern.compile("(?<![0-9])([0-9]{1,10})[xX]([0-9]{1,10})[xX]([0-9]{1,10})(?![0-9])");
+    private static final Set<String> UINT8 = Set.of("uint8", "u8", "ubyte", "uchar", "8bit");
+    private static final Set<String> UINT16 = Set.of("uint16", "u16", "ushort", "16bit");
+    private static final Set<String> OTHER_TYPES = Set.of("int8", "int16", "int32", "uint32", "int64", "uint64",
+            "float", "float32", "float64", "double", "f32", "f64");
+    private static final Set<String> BIG = Set.of("be", "msb", "big", "bigendian");
+    private static final Set<String> LITTLE = Set.of("le", "lsb", "little", "littleendian");
+    private static final int MAX_GUESSES = 12;
+
+    /** What a name says: dims (null: none), type (null: not named), order, and a problem (null: none). */
+    record Parsed(int[] dims, VoxelType type, ByteOrder order, String problem) {
+    }
+
+    private RawNames() {
+    }
+
+    static Parsed parse(String fileName) {
+        String stem = fileName.contains(".") ? fileName.substring(0, fileName.lastIndexOf('.')) : fileName;
+        Matcher m = DIMS.matcher(stem);
+        if (!m.find()) {
+            return new Parsed(null, null, ByteOrder.LITTLE_ENDIAN, null);
+        }
+        int[] dims = new int[3];
+        String problem = null;
+        for (int i = 0; i < 3; i++) {
+            long d = Long.parseLong(m.group(i + 1));
+            if (d < 1 || d > Integer.MAX_VALUE) {
+                problem = "dimension " + m.group(i + 1) + " in '" + m.group() + "' is out of range (expected 1.."
+                        + Integer.MAX_VALUE + ")";
+            }
+            dims[i] = (int) Math.max(1, Math.min(d, Integer.MAX_VALUE));
+        }
+        VoxelType type = null;
+        ByteOrder order = ByteOrder.LITTLE_ENDIAN;
+        for (String token : stem.toLowerCase(Locale.ROOT).split("[_\\-.]+")) {
+            if (UINT8.contains(token)) {
+                type = VoxelType.UINT8;
+            } else if (UINT16.contains(token)) {
+                type = VoxelType.UINT16;
+            } else if (OTHER_TYPES.contains(token) && problem == null) {
+                problem = "it names the type '" + token + "', but .raw files are read as uint8 or uint16 only"
+                        + " (convert the data, or describe it with a MetaImage or NRRD header)";
+            } else if (BIG.contains(token)) {
+                order = ByteOrder.BIG_ENDIAN;
+            } else if (LITTLE.contains(token)) {
+                order = ByteOrder.LITTLE_ENDIAN;
+            }
+        }
+        return new Parsed(dims, type, order, problem);
+    }
+
+    /** uint8 or uint16 when the size holds exactly that many voxels of one of them, else null. */
+    static VoxelType typeFromSize(int[] dims, long size) {
+        long n = (long) dims[0] * dims[1] * (long) dims[2];
+        if (dims[0] > 0 && n / dims[0] != (long) dims[1] * dims[2]) {
+            return null; // overflow
+        }
+        return size == n ? VoxelType.UINT8 : size == 2 * n ? VoxelType.UINT16 : null;
+    }
+
+    /** The full layout a name gives (inferring the type from the size when needed), else null. */
+    static RawLayout layout(Path file) {
+        Parsed p = parse(file.getFileName().toString());
+        if (p.dims() == null || p.problem() != null) {
+            return null;
+        }
+        try {
+            VoxelType type = p.type() != null ? p.type() : typeFromSize(p.dims(), Files.size(file));
+            return type == null ? null : new RawLayout(p.dims(), type, p.order(), 0);
+        } catch (IOException | IllegalArgumentException e) {
+            return null;
+        }
+    }
+
+    /**
+     * Candidates, most plausible first: the name's layout; dims stored in a small leading header
+     * (3 × uint16 as in TU Wien .dat, or 3 × int32) that match the size; cubes; power-of-two square
+     * slices; cubes after a short header (the leftover bytes). All little-endian.
+     */
+    static List<RawLayout> guesses(Path file) throws IOException {
+        long size = Files.size(file);
+        Set<RawLayout> out = new LinkedHashSet<>();
+        RawLayout named = layout(file);
+        if (named != null) {
+            out.add(named);
+        }
+        byte[] head;
+        try (InputStream in = Files.newInputStream(file)) {
+            head = in.readNBytes(12);
+        }
+        for (VoxelType t : VoxelType.values()) {
+            if (head.length >= 6) {
+                ByteBuffer b = ByteBuffer.wrap(head).order(ByteOrder.LITTLE_ENDIAN);
+                addIfFits(out, new long[] {b.getShort(0) & 0xFFFF, b.getShort(2) & 0xFFFF, b.getShort(4) & 0xFFFF}, t, 6, size);
+                if (head.length == 12) {
+                    addIfFits(out, new long[] {b.getInt(0), b.getInt(4), b.getInt(8)}, t, 12, size);
+                }
+            }
+        }
+        for (VoxelType t : VoxelType.values()) {
+            long n = size / t.bytesPerVoxel();
+            long c = Math.round(Math.cbrt(n));
+            addIfFits(out, new long[] {c, c, c}, t, 0, size);
+        }
+        for (VoxelType t : VoxelType.values()) {
+            for (long s = 32; s <= 2048; s *= 2) {
+                long slice = s * s * t.bytesPerVoxel();
+                if (size % slice == 0 && size / slice <= 4 * s) {
+                    addIfFits(out, new long[] {s, s, size / slice}, t, 0, size);
+                }
+            }
+        }
+        for (VoxelType t : VoxelType.values()) {
+            long c = (long) Math.floor(Math.cbrt((double) size / t.bytesPerVoxel()));
+            long header = size - c * c * c * t.bytesPerVoxel();
+            if (header > 0 && header <= 4096) {
+                addIfFits(out, new long[] {c, c, c}, t, header, size);
+            }
+        }
+        List<RawLayout> list = new ArrayList<>(out);
+        return list.size() > MAX_GUESSES ? List.copyOf(list.subList(0, MAX_GUESSES)) : List.copyOf(list);
+    }
+
+    private static void addIfFits(Set<RawLayout> out, long[] d, VoxelType t, long header, long size) {
+        for (long v : d) {
+            if (v < 2 || v > 65535) {
+                return; // degenerate axes are no useful guess
+            }
+        }
+        if (header + d[0] * d[1] * d[2] * t.bytesPerVoxel() == size) {
+            int[] dims = {(int) d[0], (int) d[1], (int) d[2]};
+            try {
+                out.add(new RawLayout(dims, t, ByteOrder.LITTLE_ENDIAN, header));
+            } catch (IllegalArgumentException tooLarge) {
+                // beyond the largest volume: not a candidate
+            }
+        }
+    }
+}

@@ -1,0 +1,136 @@
+package volvis.volume;
+
+import java.io.BufferedInputStream;
+import java.io.EOFException;
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+import java.nio.channels.Channels;
+import java.nio.channels.FileChannel;
+import java.nio.file.Path;
+import java.nio.file.StandardOpenOption;
+import java.util.zip.GZIPInputStream;
+import java.util.zip.InflaterInputStream;
+import java.util.zip.ZipException;
+
+/**
+ * Where a volume's sample bytes lie: a span of a file, or a zlib/gzip stream in a file. The bytes are
+ * streamed in element-aligned chunks, so no second copy of the whole payload is ever held; a stream can
+ * be walked more than once (two-pass rescaling). Readers check the span against the file size before.
+ */
+final class VoxelPayload {
+    /** Deflate expands at most about 1032:1; a claim beyond that cannot be true and is refused before allocating. */
+    static final long MAX_DEFLATE_RATIO = 1032;
+    private static final int CHUNK_BYTES = 1 << 20;
+
+    @FunctionalInterface
+    interface ChunkConsumer {
+        void accept(ByteBuffer chunk) throws IOException;
+    }
+
+    private final Path file;
+    private final long offset;
+    private final long skipAfterInflate;
+    private final long length;
+    private final ByteOrder order;
+    private final boolean compressed;
+
+    private VoxelPayload(Path file, long offset, long skipAfterInflate, long length, ByteOrder order, boolean compressed) {
+        this.file = file;
+        this.offset = offset;
+        this.skipAfterInflate = skipAfterInflate;
+        this.length = length;
+        this.order = order;
+        this.compressed = compressed;
+    }
+
+    /** {@code length} bytes stored as they are at {@code offset}. */
+    static VoxelPayload stored(Path file, long offset, long length, ByteOrder order) {
+        return new VoxelPayload(file, offset, 0, length, order, false);
+    }
+
+    /**
+     * A zlib or gzip stream (told apart by its magic) from {@code offset} to the end of the file; after
+     * inflating, {@code skip} bytes are dropped and then exactly {@code length} bytes must follow.
+     */
+    static VoxelPayload deflated(Path file, long offset, long fileSize, long skip, long length, ByteOrder order,
+                                 String what) throws VolumeFormatException {
+        long compressedBytes = fileSize - offset;
+        if (compressedBytes <= 0) {
+            throw new VolumeFormatException(file, "no compressed data after the header (" + what + ")");
+        }
+        long needed = skip + length;
+        if (needed / MAX_DEFLATE_RATIO > compressedBytes + 64) {
+            throw new VolumeFormatException(file, what + " needs " + needed + " bytes, but " + compressedBytes
+                    + " compressed bytes cannot inflate to that much (deflate expands at most " + MAX_DEFLATE_RATIO + ":1)");
+        }
+        return new VoxelPayload(file, offset, skip, length, order, true);
+    }
+
+    long length() {
+        return length;
+    }
+
+    /** Streams the payload in chunks holding whole elements of {@code elementBytes}; the chunk's order is set. */
+    void forEachChunk(ChunkConsumer consumer) throws IOException {
+        try (FileChannel ch = FileChannel.open(file, StandardOpenOption.READ)) {
+            ch.position(offset);
+            InputStream in = Channels.newInputStream(ch);
+            if (compressed) {
+                in = inflating(in);
+                skipFully(in, skipAfterInflate);
+            }
+            byte[] buf = new byte[(int) Math.min(CHUNK_BYTES, Math.max(length, 1))];
+            ByteBuffer bb = ByteBuffer.wrap(buf).order(order);
+            long done = 0;
+            while (done < length) {
+                int want = (int) Math.min(buf.length, length - done);
+                int got = in.readNBytes(buf, 0, want);
+                if (got < want) {
+                    throw truncated(done + got);
+                }
+                bb.clear().limit(want);
+                consumer.accept(bb);
+                done += want;
+            }
+            if (compressed && in.read() != -1) {
+                throw new VolumeFormatException(file, "compressed data inflates to more than the "
+                        + (skipAfterInflate + length) + " bytes the header describes (trailing data)");
+            }
+        } catch (ZipException | EOFException e) {
+            throw new VolumeFormatException(file, "compressed data is corrupt or truncated: " + e.getMessage(), e);
+        }
+    }
+
+    private InputStream inflating(InputStream raw) throws IOException {
+        BufferedInputStream in = new BufferedInputStream(raw, 1 << 16);
+        in.mark(2);
+        int b0 = in.read();
+        int b1 = in.read();
+        in.reset();
+        boolean gzip = b0 == 0x1F && b1 == 0x8B;
+        return gzip ? new GZIPInputStream(in, 1 << 16) : new InflaterInputStream(in, new java.util.zip.Inflater(), 1 << 16);
+    }
+
+    private void skipFully(InputStream in, long n) throws IOException {
+        long left = n;
+        byte[] scratch = new byte[8192];
+        while (left > 0) {
+            int got = in.read(scratch, 0, (int) Math.min(scratch.length, left));
+            if (got < 0) {
+                throw truncated(-(n - left));
+            }
+            left -= got;
+        }
+    }
+
+    private VolumeFormatException truncated(long got) {
+        String kind = compressed ? "inflated data" : "data";
+        if (got < 0) {
+            return new VolumeFormatException(file, kind + " ends after " + (-got) + " of the " + skipAfterInflate
+                    + " bytes to skip (byte skip)");
+        }
+        return new VolumeFormatException(file, "truncated: " + kind + " ends after " + got + " of " + length + " bytes");
+    }
+}
