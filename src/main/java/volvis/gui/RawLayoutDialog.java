@@ -2,7 +2,10 @@ package volvis.gui;
 
 import java.awt.Component;
 import java.awt.GridLayout;
+import java.io.IOException;
 import java.nio.ByteOrder;
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.util.List;
 import java.util.Optional;
 import javax.swing.JComboBox;
@@ -12,16 +15,19 @@ import javax.swing.JPanel;
 import javax.swing.JSpinner;
 import javax.swing.SpinnerNumberModel;
 import volvis.volume.RawLayout;
+import volvis.volume.VolumeIO;
 import volvis.volume.VoxelType;
 
-/** Asks for the layout of a headerless file whose name does not give it, starting from a guess. */
+/** Asks for the layout of a headerless file whose name does not give it, starting from the readers' best guess. */
 public final class RawLayoutDialog {
     private RawLayoutDialog() {
     }
 
     /** Shows the dialog; empty when the user cancels or the numbers do not make a layout. */
-    public static Optional<RawLayout> ask(Component parent, String fileName, long fileSize) {
-        List<RawLayout> guesses = RawLayoutGuess.fromSize(fileSize);
+    public static Optional<RawLayout> ask(Component parent, Path file) throws IOException {
+        String fileName = file.getFileName().toString();
+        long fileSize = Files.size(file);
+        List<RawLayout> guesses = VolumeIO.guessRawLayouts(file);
         RawLayout guess = guesses.isEmpty()
                 ? new RawLayout(new int[] {2, 2, 2}, VoxelType.UINT8, ByteOrder.LITTLE_ENDIAN, 0) : guesses.get(0);
         int[] d = guess.dims();
@@ -31,7 +37,7 @@ public final class RawLayoutDialog {
         JComboBox<VoxelType> type = new JComboBox<>(VoxelType.values());
         type.setSelectedItem(guess.type());
         JComboBox<String> order = new JComboBox<>(new String[] {"little-endian", "big-endian"});
-        JSpinner header = new JSpinner(new SpinnerNumberModel(0L, 0L, Math.max(0L, fileSize), 1L));
+        JSpinner header = new JSpinner(new SpinnerNumberModel(guess.headerBytes(), 0L, Math.max(0L, fileSize), 1L));
         JPanel p = new JPanel(new GridLayout(0, 2, 6, 4));
         p.add(new JLabel("File size"));
         p.add(new JLabel(fileSize + " bytes"));

@@ -49,6 +49,9 @@ public final class TrackballInteractor extends MouseAdapter {
 
     /** The view after dragging by (dx, dy) pixels from {@code view}. */
     public static View rotated(View view, double dx, double dy) {
+        if (dx == 0 && dy == 0) {
+            return view; // no drift from the angle round trip
+        }
         OrthoCamera cam = new OrthoCamera(view, new double[] {1, 1, 1}, 1, 1);
         Vector3D u = cam.u();
         Vector3D v = cam.v();

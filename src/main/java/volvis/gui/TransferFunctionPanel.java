@@ -16,6 +16,8 @@ import javax.swing.JSpinner;
 import javax.swing.SpinnerNumberModel;
 import javax.swing.filechooser.FileNameExtensionFilter;
 import volvis.render.ControlPoint;
+import volvis.render.TransferFunctionIO;
+import volvis.render.TransferFunctionPresets;
 
 /** The Transfer function tab: the editor, numeric fields for the selected point, presets and files. */
 public final class TransferFunctionPanel extends JPanel implements ViewerState.Listener {
@@ -66,11 +68,11 @@ public final class TransferFunctionPanel extends JPanel implements ViewerState.L
         fields.add(color);
         JCheckBox log = new JCheckBox("log histogram", true);
         log.addActionListener(e -> editor.setLogScale(log.isSelected()));
-        JComboBox<String> presets = new JComboBox<>(TransferFunctionFiles.presetNames().toArray(new String[0]));
+        JComboBox<TransferFunctionPresets> presets = new JComboBox<>(TransferFunctionPresets.values());
         JButton applyPreset = new JButton("Apply");
         applyPreset.addActionListener(e -> {
             if (state.hasVolume()) {
-                editor.replace(TransferFunctionFiles.preset((String) presets.getSelectedItem(), editor.valueMin(),
+                editor.replace(((TransferFunctionPresets) presets.getSelectedItem()).forRange(editor.valueMin(),
                         editor.valueMax()));
             }
         });
@@ -107,7 +109,8 @@ public final class TransferFunctionPanel extends JPanel implements ViewerState.L
                 p = p.resolveSibling(p.getFileName() + ".json");
             }
             try {
-                TransferFunctionFiles.write(editor.transferFunction(), p);
+                String name = p.getFileName().toString().replaceFirst("\\.json$", "");
+                TransferFunctionIO.write(new TransferFunctionIO.Preset(name, editor.transferFunction()), p);
             } catch (IOException ex) {
                 onError.accept(VolumeLoader.message(ex));
             }
@@ -121,7 +124,7 @@ public final class TransferFunctionPanel extends JPanel implements ViewerState.L
         JFileChooser fc = chooser();
         if (fc.showOpenDialog(this) == JFileChooser.APPROVE_OPTION) {
             try {
-                editor.replace(TransferFunctionFiles.read(fc.getSelectedFile().toPath()));
+                editor.replace(TransferFunctionIO.read(fc.getSelectedFile().toPath()).function());
             } catch (IOException ex) {
                 onError.accept(VolumeLoader.message(ex));
             }

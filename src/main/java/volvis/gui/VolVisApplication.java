@@ -6,7 +6,6 @@ import java.awt.event.KeyEvent;
 import java.awt.event.WindowAdapter;
 import java.awt.event.WindowEvent;
 import java.lang.reflect.InvocationTargetException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Locale;
 import java.util.Optional;
@@ -159,14 +158,12 @@ public final class VolVisApplication {
     public CompletableFuture<VolumeLoader.Loaded> openVolume(Path file) {
         Optional<RawLayout> layout = Optional.empty();
         if (VolumeLoader.needsLayout(file)) {
-            long size;
             try {
-                size = Files.size(file);
+                layout = RawLayoutDialog.ask(frame, file);
             } catch (java.io.IOException e) {
-                showError(file + ": cannot be read (" + e.getMessage() + ")");
+                showError(VolumeLoader.message(e));
                 return CompletableFuture.failedFuture(e);
             }
-            layout = RawLayoutDialog.ask(frame, file.getFileName().toString(), size);
             if (layout.isEmpty()) {
                 return CompletableFuture.failedFuture(new java.util.concurrent.CancellationException());
             }

@@ -36,7 +36,7 @@ public final class VolumeLoader {
     /** Whether opening this file needs the raw layout dialog first. */
     public static boolean needsLayout(Path file) {
         String name = file.getFileName().toString().toLowerCase(Locale.ROOT);
-        return name.endsWith(".raw") && RawLayoutGuess.fromName(name).isEmpty()
+        return name.endsWith(".raw") && VolumeIO.layoutFromName(file).isEmpty()
                 && !Files.exists(file.resolveSibling(stripExtension(file.getFileName().toString()) + ".mhd"));
     }
 
