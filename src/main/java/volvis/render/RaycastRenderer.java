@@ -1,19 +1,43 @@
 package volvis.render;
 
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Objects;
 import java.util.concurrent.CancellationException;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.Future;
+import java.util.concurrent.LinkedBlockingQueue;
+import java.util.concurrent.ThreadPoolExecutor;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.BooleanSupplier;
 import volvis.volume.Volume;
 
 /**
  * Turns a scene into an image: owns the tiles, the threads and cancellation; one small class per
- * mode answers what colour a ray is. Headless, deterministic whatever the thread count.
+ * mode ({@link RayFunction}) answers what colour a ray is. Headless, deterministic whatever the thread
+ * count: every pixel is computed from the scene alone, by whichever thread takes its tile.
+ *
+ * <p>Per frame it sets up a {@link Frame} (spaced volume, camera, sampler, step, gradients only where
+ * the scene needs them, transfer table). The volume with the scene's spacing and the transfer table
+ * are cached between frames, so that gradients and tables are not rebuilt while only the view changes.
+ * Safe to call from several threads at once.
  */
 public final class RaycastRenderer {
+    /** Tile side in rays: small enough to balance two to sixteen threads, large enough to amortise the bookkeeping. */
+    static final int TILE = 32;
+
     private final Volume volume;
+    private volatile Volume spacedVolume;
+    private volatile TransferTable transferTable;
+    private ThreadPoolExecutor pool; // guarded by this
 
     /** A renderer for one loaded volume (as read from its file; the scene's spacing is applied per frame). */
     public RaycastRenderer(Volume volume) {
-        this.volume = volume;
+        this.volume = Objects.requireNonNull(volume, "volume");
+        this.spacedVolume = volume;
     }
 
     public Volume volume() {
@@ -26,10 +50,227 @@ public final class RaycastRenderer {
     }
 
     /**
-     * Renders {@code scene}, checking {@code cancelled} between tiles; throws {@link CancellationException}
-     * when it turns true.
+     * Renders {@code scene}, checking {@code cancelled} (from the worker threads) before every tile row;
+     * throws {@link CancellationException} when it turns true.
+     *
+     * @throws IllegalArgumentException when the volume has fewer than 2 voxels along an axis
      */
     public int[] render(Scene scene, RenderOptions options, BooleanSupplier cancelled) {
-        throw new UnsupportedOperationException("the ray caster is not built yet");
+        Objects.requireNonNull(scene, "scene");
+        Objects.requireNonNull(options, "options");
+        Objects.requireNonNull(cancelled, "cancelled");
+        checkRenderable();
+        int k = options.blockSize();
+        int width = scene.width();
+        int height = scene.height();
+        FrameJob job = execute(scene, options, cancelled, k, k == 1);
+        return k == 1 ? job.pixels : BlockUpsampler.upsample(job.coarse, job.columns, job.rows, k, width, height,
+                options.upsample());
+    }
+
+    /**
+     * The unclamped linear colours of every pixel (3 doubles each, row-major, top row first), one ray per
+     * pixel whatever the options' block size: for tests that must see values before output clamping.
+     */
+    double[] renderColors(Scene scene, RenderOptions options) {
+        checkRenderable();
+        return execute(scene, options, () -> false, 1, false).coarse;
+    }
+
+    /** The volume this renderer samples for {@code scene} (the loaded one with the scene's spacing, cached). */
+    Volume volumeFor(Scene scene) {
+        return spaced(scene);
+    }
+
+    private FrameJob execute(Scene scene, RenderOptions options, BooleanSupplier cancelled, int block, boolean argb) {
+        Volume spaced = spaced(scene);
+        Frame frame = new Frame(scene, options, spaced,
+                scene.mode() == Mode.COMPOSITE ? table(scene, options, spaced) : null);
+        int columns = ceilDiv(scene.width(), block);
+        int rows = ceilDiv(scene.height(), block);
+        FrameJob job = argb
+                ? new FrameJob(frame, columns, rows, block, cancelled, new int[columns * rows], null)
+                : new FrameJob(frame, columns, rows, block, cancelled, null, new double[3 * columns * rows]);
+        run(job, Math.min(options.threads(), job.tileCount()));
+        if (job.cancelled.get()) {
+            throw new CancellationException("render cancelled");
+        }
+        return job;
+    }
+
+    private void checkRenderable() {
+        if (volume.dimX() < 2 || volume.dimY() < 2 || volume.dimZ() < 2) {
+            throw new IllegalArgumentException("cannot render volume '" + volume.name() + "' of " + volume.dimX() + "x"
+                    + volume.dimY() + "x" + volume.dimZ() + " voxels: rendering needs at least 2 voxels along every axis");
+        }
+    }
+
+    /** The volume with the scene's spacing, kept between frames (its gradients belong to it). */
+    private Volume spaced(Scene scene) {
+        double[] spacing = scene.spacing();
+        if (spacing == null) {
+            return volume;
+        }
+        Volume cached = spacedVolume;
+        if (Arrays.equals(cached.spacing(), spacing)) {
+            return cached;
+        }
+        Volume v = scene.applySpacing(volume);
+        spacedVolume = v;
+        return v;
+    }
+
+    /** The composite transfer table for this frame's step, rebuilt only when the TF, range or step changes. */
+    private TransferTable table(Scene scene, RenderOptions options, Volume spaced) {
+        TransferFunction tf = scene.effectiveTransferFunction(spaced);
+        double exponent = scene.effectiveStep(spaced) * options.stepMultiplier() / Frame.smallestSpacing(spaced);
+        TransferTable cached = transferTable;
+        if (cached != null && cached.matches(tf, spaced.min(), spaced.max(), exponent)) {
+            return cached;
+        }
+        TransferTable t = TransferTable.build(tf, spaced.min(), spaced.max(), exponent);
+        transferTable = t;
+        return t;
+    }
+
+    private void run(FrameJob job, int workers) {
+        List<Future<?>> helpers = workers > 1 ? submit(job, workers - 1) : List.of();
+        Throwable failure = null;
+        try {
+            job.work();
+        } catch (RuntimeException | Error e) {
+            job.abort.set(true);
+            failure = e;
+        }
+        for (Future<?> f : helpers) {
+            try {
+                f.get();
+            } catch (ExecutionException e) {
+                job.abort.set(true);
+                failure = failure != null ? failure : e.getCause();
+            } catch (InterruptedException e) {
+                job.abort.set(true);
+                job.cancelled.set(true);
+                Thread.currentThread().interrupt();
+            }
+        }
+        if (failure instanceof RuntimeException r) {
+            throw r;
+        }
+        if (failure instanceof Error e) {
+            throw e;
+        }
+        if (failure != null) {
+            throw new IllegalStateException("render worker failed", failure);
+        }
+    }
+
+    /** Submits n helper tasks to the shared pool, resized to n threads when the count changes. */
+    private synchronized List<Future<?>> submit(FrameJob job, int n) {
+        if (pool == null || pool.getCorePoolSize() != n) {
+            if (pool != null) {
+                pool.shutdown(); // running frames finish their queued tasks
+            }
+            pool = new ThreadPoolExecutor(n, n, 10, TimeUnit.SECONDS, new LinkedBlockingQueue<>(), r -> {
+                Thread t = new Thread(r, "volvis-render");
+                t.setDaemon(true);
+                return t;
+            });
+            pool.allowCoreThreadTimeOut(true);
+        }
+        List<Future<?>> futures = new ArrayList<>(n);
+        for (int i = 0; i < n; i++) {
+            futures.add(pool.submit(job::work));
+        }
+        return futures;
+    }
+
+    private static int ceilDiv(int a, int b) {
+        return (a + b - 1) / b;
+    }
+
+    /** round(255 · clamp(x, 0, 1)); NaN gives 0. */
+    static int channel(double x) {
+        double c = x > 0 ? (x < 1 ? x : 1) : 0;
+        return (int) Math.round(255 * c);
+    }
+
+    static int argb(double r, double g, double b) {
+        return 0xFF000000 | channel(r) << 16 | channel(g) << 8 | channel(b);
+    }
+
+    /**
+     * One frame's rays over a grid of columns × rows, one ray per k×k block of pixels (k = 1: per pixel,
+     * written straight to ARGB), handed out tile by tile to whichever worker asks next.
+     */
+    private static final class FrameJob {
+        final Frame frame;
+        final int columns;
+        final int rows;
+        final int block;
+        final BooleanSupplier cancelledBySupplier;
+        final int[] pixels;
+        final double[] coarse;
+        final AtomicInteger nextTile = new AtomicInteger();
+        final AtomicBoolean abort = new AtomicBoolean();
+        final AtomicBoolean cancelled = new AtomicBoolean();
+        final int tilesAcross;
+
+        FrameJob(Frame frame, int columns, int rows, int block, BooleanSupplier cancelled, int[] pixels, double[] coarse) {
+            this.frame = frame;
+            this.columns = columns;
+            this.rows = rows;
+            this.block = block;
+            this.cancelledBySupplier = cancelled;
+            this.pixels = pixels;
+            this.coarse = coarse;
+            this.tilesAcross = ceilDiv(columns, TILE);
+        }
+
+        int tileCount() {
+            return tilesAcross * ceilDiv(rows, TILE);
+        }
+
+        private boolean shouldStop() {
+            if (abort.get()) {
+                return true;
+            }
+            if (cancelledBySupplier.getAsBoolean()) {
+                cancelled.set(true);
+                abort.set(true);
+                return true;
+            }
+            return false;
+        }
+
+        /** Takes tiles until none is left or the frame is stopped. */
+        void work() {
+            RayTracer tracer = new RayTracer(frame);
+            double[] rgb = new double[3];
+            int tiles = tileCount();
+            for (int tile = nextTile.getAndIncrement(); tile < tiles; tile = nextTile.getAndIncrement()) {
+                int i0 = (tile % tilesAcross) * TILE;
+                int j0 = (tile / tilesAcross) * TILE;
+                int i1 = Math.min(i0 + TILE, columns);
+                int j1 = Math.min(j0 + TILE, rows);
+                for (int j = j0; j < j1; j++) {
+                    if (shouldStop()) {
+                        return;
+                    }
+                    for (int i = i0; i < i1; i++) {
+                        // the ray through the centre of the block (the pixel centre when k = 1)
+                        tracer.trace((i + 0.5) * block, (j + 0.5) * block, rgb);
+                        int o = j * columns + i;
+                        if (pixels != null) {
+                            pixels[o] = argb(rgb[0], rgb[1], rgb[2]);
+                        } else {
+                            coarse[3 * o] = rgb[0];
+                            coarse[3 * o + 1] = rgb[1];
+                            coarse[3 * o + 2] = rgb[2];
+                        }
+                    }
+                }
+            }
+        }
     }
 }

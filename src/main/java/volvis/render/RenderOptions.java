@@ -1,18 +1,22 @@
 package volvis.render;
 
+import java.util.Objects;
+
 /**
  * The knobs that trade quality for time and are not part of the picture (DESIGN.md):
  * a step multiplier (with opacity correction), one ray per k×k pixel block, the opacity at which
- * a ray may stop, and the number of threads (which never changes the pixels).
+ * a ray may stop, the number of threads (which never changes the pixels) and the compositing order
+ * (which changes them by at most 1/255).
  *
  * @param stepMultiplier  factor ≥ 1 applied to the scene's step (interactive mode)
  * @param blockSize       k ≥ 1: one ray per k×k block of pixels
  * @param upsample        with blockSize > 1, interpolate bilinearly between block rays instead of filling blocks
  * @param earlyTermination accumulated opacity at which compositing rays stop; 1 disables early termination
  * @param threads         worker threads ≥ 1
+ * @param compositingOrder front to back (the application's) or back to front (the skeleton's formula)
  */
 public record RenderOptions(double stepMultiplier, int blockSize, boolean upsample, double earlyTermination,
-                            int threads) {
+                            int threads, CompositingOrder compositingOrder) {
     /** SCENE.md's bound: stopping at A ≥ 1 - 1/512 keeps every channel within 1/255 of the full ray. */
     public static final double DEFAULT_EARLY_TERMINATION = 1 - 1.0 / 512;
 
@@ -29,6 +33,12 @@ public record RenderOptions(double stepMultiplier, int blockSize, boolean upsamp
         if (threads < 1) {
             throw new IllegalArgumentException("threads must be >= 1, got " + threads);
         }
+        Objects.requireNonNull(compositingOrder, "compositingOrder");
+    }
+
+    /** Options compositing front to back. */
+    public RenderOptions(double stepMultiplier, int blockSize, boolean upsample, double earlyTermination, int threads) {
+        this(stepMultiplier, blockSize, upsample, earlyTermination, threads, CompositingOrder.FRONT_TO_BACK);
     }
 
     /** Full quality on all available processors. */
@@ -43,10 +53,23 @@ public record RenderOptions(double stepMultiplier, int blockSize, boolean upsamp
     }
 
     public RenderOptions withThreads(int t) {
-        return new RenderOptions(stepMultiplier, blockSize, upsample, earlyTermination, t);
+        return new RenderOptions(stepMultiplier, blockSize, upsample, earlyTermination, t, compositingOrder);
     }
 
     public RenderOptions withEarlyTermination(double threshold) {
-        return new RenderOptions(stepMultiplier, blockSize, upsample, threshold, threads);
+        return new RenderOptions(stepMultiplier, blockSize, upsample, threshold, threads, compositingOrder);
+    }
+
+    public RenderOptions withCompositingOrder(CompositingOrder order) {
+        return new RenderOptions(stepMultiplier, blockSize, upsample, earlyTermination, threads, order);
+    }
+
+    public RenderOptions withStepMultiplier(double multiplier) {
+        return new RenderOptions(multiplier, blockSize, upsample, earlyTermination, threads, compositingOrder);
+    }
+
+    /** One ray per k×k block, filled ({@code upsample} false) or bilinearly upsampled. */
+    public RenderOptions withBlocks(int k, boolean upsampleBlocks) {
+        return new RenderOptions(stepMultiplier, k, upsampleBlocks, earlyTermination, threads, compositingOrder);
     }
 }

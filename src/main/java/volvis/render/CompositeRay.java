@@ -1,0 +1,32 @@
+package volvis.render;
+
+import volvis.volume.Sampler;
+
+/** {@code composite}: the 1-D transfer function (with the step's opacity correction), shaded where shading is on. */
+final class CompositeRay extends CompositingRay {
+    private final Sampler sampler;
+    private final TransferTable table;
+    private final Frame frame;
+    private final boolean shading;
+    private final double[] gradient = new double[3];
+
+    CompositeRay(Frame frame) {
+        super(frame);
+        this.frame = frame;
+        this.sampler = frame.sampler;
+        this.table = frame.transferTable;
+        this.shading = frame.shader.enabled();
+    }
+
+    @Override
+    boolean classify(double x, double y, double z, double[] rgba) {
+        table.lookup(sampler.sample(x, y, z), rgba);
+        if (!(rgba[3] > 0)) {
+            return false;
+        }
+        if (shading) {
+            frame.shade(x, y, z, rgba, gradient);
+        }
+        return true;
+    }
+}

@@ -1,0 +1,101 @@
+package volvis.render;
+
+import volvis.volume.Filter;
+import volvis.volume.GradientVolume;
+import volvis.volume.Sampler;
+import volvis.volume.Volume;
+
+/**
+ * Everything one frame computes once before its rays: the spaced volume, camera, sampler, step and
+ * opacity exponent, the gradients where the scene needs them, the shader and the transfer table.
+ * Immutable and shared by all render threads; the per-ray scratch lives in the ray functions.
+ * Positions handed to the helpers here are voxel coordinates (physical / spacing).
+ */
+final class Frame {
+    /** Below this gradient length a sample is unshaded (SCENE.md). */
+    static final double SHADING_EPSILON = 1e-6;
+
+    final Scene scene;
+    final RenderOptions options;
+    final Volume volume;
+    final Camera camera;
+    final Sampler sampler;
+    /** The gradients, or null when the scene does not need them (never touched for MIP). */
+    final GradientVolume gradients;
+    final boolean nearestGradients;
+    final Shader shader;
+    /** Effective physical step: the scene's step times the options' multiplier. */
+    final double step;
+    /** p = step / h0 of the opacity correction α' = 1 − (1 − α)^p. */
+    final double opacityExponent;
+    final double backgroundR;
+    final double backgroundG;
+    final double backgroundB;
+    /** Towards the viewer (light and view direction). */
+    final double wx;
+    final double wy;
+    final double wz;
+    /** For composite: the scene's transfer function with the opacity correction; else null. */
+    final TransferTable transferTable;
+
+    Frame(Scene scene, RenderOptions options, Volume volume, TransferTable transferTable) {
+        this.scene = scene;
+        this.options = options;
+        this.volume = volume;
+        this.camera = Camera.of(scene, volume);
+        this.sampler = Sampler.of(scene.interpolation(), volume);
+        Mode mode = scene.mode();
+        boolean shades = (mode == Mode.COMPOSITE || mode == Mode.ISOSURFACE || mode == Mode.LEVOY || mode == Mode.KNISS)
+                && scene.shading().enabled();
+        this.shader = shades ? Shader.of(scene.shading()) : new Shader.None();
+        boolean needsGradients = shades || mode == Mode.LEVOY || mode == Mode.KNISS;
+        this.gradients = needsGradients ? volume.gradients() : null;
+        this.nearestGradients = scene.interpolation() == Filter.NEAREST;
+        this.step = scene.effectiveStep(volume) * options.stepMultiplier();
+        this.opacityExponent = step / smallestSpacing(volume);
+        Color3 bg = scene.background();
+        this.backgroundR = bg.r();
+        this.backgroundG = bg.g();
+        this.backgroundB = bg.b();
+        double[] w = camera.w();
+        this.wx = w[0];
+        this.wy = w[1];
+        this.wz = w[2];
+        this.transferTable = transferTable;
+    }
+
+    static double smallestSpacing(Volume v) {
+        return Math.min(v.spacing(0), Math.min(v.spacing(1), v.spacing(2)));
+    }
+
+    /** Writes the gradient at a voxel position to g[0..2] (trilinear, or nearest for the nearest filter); returns |g|. */
+    double gradient(double x, double y, double z, double[] g) {
+        if (nearestGradients) {
+            gradients.nearest(x, y, z, g);
+        } else {
+            gradients.interpolate(x, y, z, g);
+        }
+        return Math.sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    }
+
+    /**
+     * Shades rgb in place at a voxel position with the gradient there (g is scratch); a sample with
+     * |g| ≤ 1e-6 keeps its unshaded colour. Nothing happens when shading is off.
+     */
+    void shade(double x, double y, double z, double[] rgb, double[] g) {
+        if (!shader.enabled()) {
+            return;
+        }
+        shadeWithGradient(gradient(x, y, z, g), g, rgb);
+    }
+
+    /** Shades rgb with an already computed gradient g of length {@code magnitude}. */
+    void shadeWithGradient(double magnitude, double[] g, double[] rgb) {
+        if (!shader.enabled() || !(magnitude > SHADING_EPSILON)) {
+            return;
+        }
+        // N = -g/|g| turned to face the viewer, so N·L = |g·W| / |g|.
+        double nDotL = Math.abs(g[0] * wx + g[1] * wy + g[2] * wz) / magnitude;
+        shader.shade(rgb, Math.min(nDotL, 1));
+    }
+}

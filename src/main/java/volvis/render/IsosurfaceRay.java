@@ -1,0 +1,68 @@
+package volvis.render;
+
+import volvis.volume.Sampler;
+
+/**
+ * {@code isosurface}: the first sample whose value is ≥ the iso value. The first sample of the ray is
+ * the hit itself; otherwise, with {@code refine}, bisection between that sample and the one before,
+ * keeping the end whose value is ≥ iso, until the interval is below 1e-4·step (at most 30 halvings);
+ * the hit is that end. The pixel is the iso colour shaded at the hit; no hit: the background.
+ */
+final class IsosurfaceRay implements RayFunction {
+    /** Bisection stops below this interval, in steps (SCENE.md: 1e-4·step). */
+    static final double REFINE_TOLERANCE = 1e-4;
+    static final int MAX_HALVINGS = 30;
+
+    private final Sampler sampler;
+    private final Frame frame;
+    private final double iso;
+    private final boolean refine;
+    private final Color3 color;
+    private final double[] gradient = new double[3];
+
+    IsosurfaceRay(Frame frame) {
+        this.frame = frame;
+        this.sampler = frame.sampler;
+        this.iso = frame.scene.effectiveIsoValue(frame.volume);
+        this.refine = frame.scene.iso().refine();
+        this.color = frame.scene.iso().color();
+    }
+
+    @Override
+    public void trace(double x0, double y0, double z0, double dx, double dy, double dz, int count, double[] rgb) {
+        double s = hit(x0, y0, z0, dx, dy, dz, count);
+        if (Double.isNaN(s)) {
+            rgb[0] = frame.backgroundR;
+            rgb[1] = frame.backgroundG;
+            rgb[2] = frame.backgroundB;
+            return;
+        }
+        rgb[0] = color.r();
+        rgb[1] = color.g();
+        rgb[2] = color.b();
+        frame.shade(x0 + s * dx, y0 + s * dy, z0 + s * dz, rgb, gradient);
+    }
+
+    /** The hit as a (fractional) sample index along the ray, or NaN when no sample reaches the iso value. */
+    double hit(double x0, double y0, double z0, double dx, double dy, double dz, int count) {
+        for (int k = 0; k < count; k++) {
+            if (sampler.sample(x0 + k * dx, y0 + k * dy, z0 + k * dz) >= iso) {
+                if (k == 0 || !refine) {
+                    return k;
+                }
+                double below = k - 1;
+                double above = k;
+                for (int i = 0; i < MAX_HALVINGS && above - below >= REFINE_TOLERANCE; i++) {
+                    double mid = 0.5 * (below + above);
+                    if (sampler.sample(x0 + mid * dx, y0 + mid * dy, z0 + mid * dz) >= iso) {
+                        above = mid;
+                    } else {
+                        below = mid;
+                    }
+                }
+                return above;
+            }
+        }
+        return Double.NaN;
+    }
+}

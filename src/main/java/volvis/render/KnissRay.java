@@ -1,0 +1,53 @@
+package volvis.render;
+
+import volvis.volume.Sampler;
+
+/**
+ * {@code kniss}: the triangle widget over (value, |g|) with its apex at (b, 0) and half-width r at
+ * G = the volume's largest gradient magnitude: w = r·|g|/G, α = opacity·(1 − |f − b|/w) where
+ * gradientMin ≤ |g| ≤ gradientMax, w > 0 and |f − b| ≤ w; else 0. Composited with the step's opacity
+ * correction in one colour, shaded where shading is on.
+ */
+final class KnissRay extends CompositingRay {
+    private final Sampler sampler;
+    private final Frame frame;
+    private final KnissSettings settings;
+    private final double largestGradient;
+    private final double[] gradient = new double[3];
+
+    KnissRay(Frame frame) {
+        super(frame);
+        this.frame = frame;
+        this.sampler = frame.sampler;
+        this.settings = frame.scene.kniss();
+        this.largestGradient = frame.gradients.maxMagnitude();
+    }
+
+    /** The widget's opacity for value f and gradient length |g| (uncorrected); 0 when G is 0. */
+    static double knissOpacity(double f, double magnitude, KnissSettings s, double largestGradient) {
+        if (!(largestGradient > 0) || magnitude < s.gradientMin() || magnitude > s.gradientMax()) {
+            return 0;
+        }
+        double width = s.radius() * magnitude / largestGradient;
+        double distance = Math.abs(f - s.value());
+        return width > 0 && distance <= width ? s.opacity() * (1 - distance / width) : 0;
+    }
+
+    @Override
+    boolean classify(double x, double y, double z, double[] rgba) {
+        double f = sampler.sample(x, y, z);
+        double magnitude = frame.gradient(x, y, z, gradient);
+        double alpha = TransferTable.correctOpacity(knissOpacity(f, magnitude, settings, largestGradient),
+                frame.opacityExponent);
+        if (!(alpha > 0)) {
+            return false;
+        }
+        Color3 c = settings.color();
+        rgba[0] = c.r();
+        rgba[1] = c.g();
+        rgba[2] = c.b();
+        rgba[3] = alpha;
+        frame.shadeWithGradient(magnitude, gradient, rgba);
+        return true;
+    }
+}

@@ -1,0 +1,60 @@
+package volvis.render;
+
+import volvis.volume.Sampler;
+
+/**
+ * {@code levoy}: Levoy's isovalue contour, α = av·(1 − |fv − f| / (r·|g|)) where r·|g| > 0 and
+ * |fv − f| ≤ r·|g|; α = av where r·|g| = 0 and f = fv; else 0 (r = 0 leaves only the exact value, which
+ * keeps 0/0 out). Composited with the step's opacity correction in one colour, shaded where shading is on.
+ */
+final class LevoyRay extends CompositingRay {
+    private final Sampler sampler;
+    private final Frame frame;
+    private final double value;
+    private final double radius;
+    private final double opacity;
+    private final double red;
+    private final double green;
+    private final double blue;
+    private final double[] gradient = new double[3];
+
+    LevoyRay(Frame frame) {
+        super(frame);
+        this.frame = frame;
+        this.sampler = frame.sampler;
+        LevoySettings s = frame.scene.levoy();
+        this.value = s.value();
+        this.radius = s.radius();
+        this.opacity = s.opacity();
+        this.red = s.color().r();
+        this.green = s.color().g();
+        this.blue = s.color().b();
+    }
+
+    /** Levoy's opacity for value f and gradient length |g| (uncorrected). */
+    static double levoyOpacity(double f, double magnitude, double fv, double r, double av) {
+        double width = r * magnitude;
+        double distance = Math.abs(fv - f);
+        if (width > 0) {
+            return distance <= width ? av * (1 - distance / width) : 0;
+        }
+        return distance == 0 ? av : 0;
+    }
+
+    @Override
+    boolean classify(double x, double y, double z, double[] rgba) {
+        double f = sampler.sample(x, y, z);
+        double magnitude = frame.gradient(x, y, z, gradient);
+        double alpha = TransferTable.correctOpacity(levoyOpacity(f, magnitude, value, radius, opacity),
+                frame.opacityExponent);
+        if (!(alpha > 0)) {
+            return false;
+        }
+        rgba[0] = red;
+        rgba[1] = green;
+        rgba[2] = blue;
+        rgba[3] = alpha;
+        frame.shadeWithGradient(magnitude, gradient, rgba);
+        return true;
+    }
+}

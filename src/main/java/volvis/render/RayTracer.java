@@ -1,0 +1,81 @@
+package volvis.render;
+
+/**
+ * One worker's ray set-up: the ray of an image position, clipped to the box, its samples
+ * t0 + k·step for k = 0, 1, … while k·step ≤ (t1 − t0) + 1e-6·step converted to voxel coordinates, and
+ * the mode's {@link RayFunction} called on them. A ray that misses is the background. Holds scratch:
+ * one per thread.
+ */
+final class RayTracer {
+    private final Frame frame;
+    private final Camera camera;
+    private final RayFunction function;
+    private final boolean planar;
+    private final double step;
+    private final double invSx;
+    private final double invSy;
+    private final double invSz;
+    private final double dirX;
+    private final double dirY;
+    private final double dirZ;
+    private final double[] origin = new double[3];
+    private final double[] span = new double[2];
+
+    RayTracer(Frame frame) {
+        this.frame = frame;
+        this.camera = frame.camera;
+        this.function = RayFunction.create(frame);
+        this.planar = function.samplesPlane();
+        this.step = frame.step;
+        this.invSx = 1 / frame.volume.spacing(0);
+        this.invSy = 1 / frame.volume.spacing(1);
+        this.invSz = 1 / frame.volume.spacing(2);
+        this.dirX = -frame.wx;
+        this.dirY = -frame.wy;
+        this.dirZ = -frame.wz;
+    }
+
+    /** The colour of the ray through image position (x, y) in pixels (pixel centres at +0.5), written to rgb. */
+    void trace(double x, double y, double[] rgb) {
+        double[] p = origin;
+        camera.worldFromImage(x, y, p);
+        if (planar) {
+            if (camera.contains(p[0], p[1], p[2])) {
+                function.trace(p[0] * invSx, p[1] * invSy, p[2] * invSz, 0, 0, 0, 1, rgb);
+            } else {
+                background(rgb);
+            }
+            return;
+        }
+        if (!camera.clip(p[0], p[1], p[2], span)) {
+            background(rgb);
+            return;
+        }
+        double t0 = span[0];
+        int count = sampleCount(span[1] - t0, step);
+        function.trace((p[0] + t0 * dirX) * invSx, (p[1] + t0 * dirY) * invSy, (p[2] + t0 * dirZ) * invSz,
+                dirX * step * invSx, dirY * step * invSy, dirZ * step * invSz, count, rgb);
+    }
+
+    private void background(double[] rgb) {
+        rgb[0] = frame.backgroundR;
+        rgb[1] = frame.backgroundG;
+        rgb[2] = frame.backgroundB;
+    }
+
+    /** The number of k ≥ 0 with k·step ≤ length + 1e-6·step (SCENE.md): floor(length/step) + 1 up to rounding. */
+    static int sampleCount(double length, double step) {
+        double limit = length + 1e-6 * step;
+        long n = (long) Math.floor(limit / step) + 1;
+        while (n > 1 && (n - 1) * step > limit) {
+            n--;
+        }
+        while (n * step <= limit) {
+            n++;
+        }
+        if (n > Integer.MAX_VALUE) {
+            throw new IllegalArgumentException("step " + step + " gives more than 2^31 samples along one ray");
+        }
+        return (int) n;
+    }
+}

@@ -1,0 +1,89 @@
+package volvis.render;
+
+/**
+ * The shading models of SCENE.md, with the light at the viewer: L = V = W. The normal is turned to face
+ * the viewer, so every model depends on N·L ∈ [0, 1] alone: the reflection R = 2(N·L)N − L gives
+ * R·V = 2(N·L)² − 1, and the half vector H = L gives N·H = N·L. Colours are shaded in place and not
+ * clamped (SCENE.md clamps only at output). Stateless and thread-safe.
+ */
+sealed interface Shader permits Shader.None, Shader.Phong, Shader.Blinn, Shader.Schlick, Shader.Gooch {
+
+    /** Shades the unshaded colour {@code rgb[0..2]} in place for a facing normal with N·L = {@code nDotL}. */
+    void shade(double[] rgb, double nDotL);
+
+    /** False only for {@link None}: then no gradient is needed for shading. */
+    default boolean enabled() {
+        return true;
+    }
+
+    static Shader of(Shading shading) {
+        return switch (shading.model()) {
+            case NONE -> new None();
+            case PHONG -> new Phong(shading.ka(), shading.kd(), shading.ks(), shading.shininess());
+            case BLINN -> new Blinn(shading.ka(), shading.kd(), shading.ks(), shading.shininess());
+            case SCHLICK -> new Schlick(shading.ka(), shading.kd(), shading.ks(), shading.shininess());
+            case GOOCH -> new Gooch();
+        };
+    }
+
+    /** ka·c + kd·c·(N·L) + specular, the specular term white. */
+    private static void ambientDiffuseSpecular(double[] rgb, double ka, double kd, double nDotL, double specular) {
+        double diffuse = ka + kd * nDotL;
+        rgb[0] = rgb[0] * diffuse + specular;
+        rgb[1] = rgb[1] * diffuse + specular;
+        rgb[2] = rgb[2] * diffuse + specular;
+    }
+
+    /** Unshaded: the colour stays as it is. */
+    record None() implements Shader {
+        @Override
+        public void shade(double[] rgb, double nDotL) {
+        }
+
+        @Override
+        public boolean enabled() {
+            return false;
+        }
+    }
+
+    /** ka·c + kd·c·(N·L) + ks·max(0, R·V)^n. */
+    record Phong(double ka, double kd, double ks, double shininess) implements Shader {
+        @Override
+        public void shade(double[] rgb, double nDotL) {
+            double rDotV = 2 * nDotL * nDotL - 1;
+            double specular = rDotV > 0 ? ks * Math.pow(rDotV, shininess) : 0;
+            ambientDiffuseSpecular(rgb, ka, kd, nDotL, specular);
+        }
+    }
+
+    /** ka·c + kd·c·(N·L) + ks·max(0, N·H)^n with H = L. */
+    record Blinn(double ka, double kd, double ks, double shininess) implements Shader {
+        @Override
+        public void shade(double[] rgb, double nDotL) {
+            double specular = nDotL > 0 ? ks * Math.pow(nDotL, shininess) : 0;
+            ambientDiffuseSpecular(rgb, ka, kd, nDotL, specular);
+        }
+    }
+
+    /** Phong with Schlick's t / (n − n·t + t) in place of t^n, t = max(0, R·V). */
+    record Schlick(double ka, double kd, double ks, double shininess) implements Shader {
+        @Override
+        public void shade(double[] rgb, double nDotL) {
+            double t = Math.max(0, 2 * nDotL * nDotL - 1);
+            double specular = ks * t / (shininess - shininess * t + t);
+            ambientDiffuseSpecular(rgb, ka, kd, nDotL, specular);
+        }
+    }
+
+    /** Gooch: t·k_cool + (1 − t)·k_warm, t = (1 + N·L)/2, k_cool = (0, 0, 0.4) + 0.2·c, k_warm = (0.4, 0.4, 0) + 0.6·c. */
+    record Gooch() implements Shader {
+        @Override
+        public void shade(double[] rgb, double nDotL) {
+            double t = (1 + nDotL) / 2;
+            double u = 1 - t;
+            rgb[0] = t * (0.2 * rgb[0]) + u * (0.4 + 0.6 * rgb[0]);
+            rgb[1] = t * (0.2 * rgb[1]) + u * (0.4 + 0.6 * rgb[1]);
+            rgb[2] = t * (0.4 + 0.2 * rgb[2]) + u * (0.6 * rgb[2]);
+        }
+    }
+}
