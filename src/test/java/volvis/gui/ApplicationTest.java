@@ -1,0 +1,174 @@
+package volvis.gui;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertSame;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static volvis.gui.GuiTestSupport.awaitCurrentFrame;
+import static volvis.gui.GuiTestSupport.capture;
+import static volvis.gui.GuiTestSupport.onEdt;
+import static volvis.gui.GuiTestSupport.runOnEdt;
+import static volvis.gui.GuiTestSupport.waitFor;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.TimeUnit;
+import javax.swing.JDialog;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import volvis.render.Color3;
+import volvis.render.ControlPoint;
+import volvis.render.KnissSettings;
+import volvis.render.Mode;
+import volvis.render.RaycastRenderer;
+import volvis.render.RenderOptions;
+import volvis.render.Scene;
+import volvis.render.SceneIO;
+import volvis.volume.Volume;
+import volvis.volume.VolumeIO;
+
+/**
+ * The real window on a shared dataset with the real renderer: every mode, TF edits, the view
+ * against headless renders, scene saving and a corrupt file.
+ */
+class ApplicationTest {
+    private static final Path DATASET = Path.of("..", "shared", "datasets", "real", "ct_vtk_headsq_64x64x93_uint16.fld");
+
+    private VolVisApplication app;
+
+    @BeforeEach
+    void start() throws Exception {
+        GuiTestSupport.assumeDisplay();
+        Assumptions.assumeTrue(Files.isRegularFile(DATASET), "shared datasets not present");
+        app = onEdt(() -> {
+            VolVisApplication a = new VolVisApplication(FrameRenderer.raycaster());
+            a.renderPanel().setViewSize(160, 120);
+            a.frame().pack();
+            a.frame().setVisible(true);
+            return a;
+        });
+        CompletableFuture<VolumeLoader.Loaded> load = onEdt(() -> app.openVolume(DATASET));
+        load.get(GuiTestSupport.TIMEOUT_MS, TimeUnit.MILLISECONDS);
+        runOnEdt(() -> app.renderPanel().setShowBoundingBox(false));
+    }
+
+    @AfterEach
+    void stop() throws Exception {
+        GuiTestSupport.close(app);
+    }
+
+    /** The view (read back from GL) shows exactly the headless render of the model's scene. */
+    private void assertViewIsHeadlessRender(String what) throws Exception {
+        Frame f = awaitCurrentFrame(app);
+        int[] seen = capture(app);
+        Volume v = onEdt(() -> app.state().spacedVolume());
+        int[] expected = new RaycastRenderer(v).render(f.scene(), RenderOptions.full());
+        assertArrayEquals(expected, seen, what + ": the view shows the headless render");
+        long distinct = java.util.Arrays.stream(seen).distinct().count();
+        assertTrue(distinct > 1, what + ": the image is not blank");
+    }
+
+    @Test
+    void everyModeShowsTheHeadlessRender() throws Exception {
+        assertEquals("VolVis — " + onEdt(() -> app.state().volume().name()), onEdt(() -> app.frame().getTitle()));
+        Scene s0 = onEdt(() -> app.state().scene());
+        assertEquals(onEdt(() -> app.renderPanel().renderSize().width), s0.width());
+        for (Mode m : Mode.values()) {
+            runOnEdt(() -> app.raycasterPanel().selectMode(m));
+            assertEquals(m, onEdt(() -> app.state().scene().mode()));
+            assertViewIsHeadlessRender(m.key());
+        }
+    }
+
+    @Test
+    void transferFunctionEditsReachTheView() throws Exception {
+        runOnEdt(() -> app.raycasterPanel().selectMode(Mode.COMPOSITE));
+        runOnEdt(() -> {
+            TransferFunctionEditor ed = app.transferFunctionPanel().editor();
+            int i = ed.addPoint(new ControlPoint(1500, new Color3(0.2, 0.6, 1), 0.4));
+            ed.movePoint(i, 1700, 0.5, true); // a drag: interactive frame, then the release
+            app.state().refine();
+        });
+        Scene s = onEdt(() -> app.state().scene());
+        assertTrue(s.transferFunction().points().stream().anyMatch(p -> p.value() == 1700 && p.opacity() == 0.5));
+        assertViewIsHeadlessRender("composite after a TF edit");
+        runOnEdt(() -> app.state().undoTf());
+        assertTrue(onEdt(() -> app.state().scene().transferFunction().points().stream()
+                .noneMatch(p -> p.value() == 1700)), "undo removes the edit");
+        runOnEdt(() -> {
+            app.raycasterPanel().selectMode(Mode.KNISS);
+            KnissSettings k = app.state().scene().kniss();
+            app.transferFunction2DPanel().editor().setKniss(new KnissSettings(k.value() * 1.1, k.radius(),
+                    k.gradientMin(), k.gradientMax(), 0.8, new Color3(1, 0.5, 0.2)), false);
+        });
+        assertEquals(0.8, onEdt(() -> app.state().scene().kniss().opacity()));
+        assertViewIsHeadlessRender("kniss after a triangle edit");
+    }
+
+    @Test
+    void savedSceneRoundTripsAndRendersTheView(@TempDir Path dir) throws Exception {
+        runOnEdt(() -> {
+            app.raycasterPanel().selectMode(Mode.ISOSURFACE);
+            app.state().update(app.state().scene().toBuilder().view(new volvis.render.View(30, 20, 5, 1.2, 3, -2))
+                    .build(), false);
+        });
+        Frame f = awaitCurrentFrame(app);
+        int[] seen = capture(app);
+        Path file = dir.resolve("view.json");
+        runOnEdt(() -> {
+            try {
+                app.saveScene(file);
+            } catch (java.io.IOException e) {
+                throw new IllegalStateException(e);
+            }
+        });
+        Scene read = SceneIO.read(file);
+        assertEquals(f.scene().mode(), read.mode());
+        assertEquals(f.scene().view(), read.view());
+        assertEquals(f.scene().width(), read.width());
+        Volume v = read.applySpacing(VolumeIO.read(read.volume()));
+        int[] fromFile = new RaycastRenderer(v).render(read, RenderOptions.full());
+        assertArrayEquals(seen, fromFile, "the saved scene renders the picture in the view");
+    }
+
+    @Test
+    void corruptFileShowsTheReaderMessageAndKeepsTheVolume(@TempDir Path dir) throws Exception {
+        Frame before = awaitCurrentFrame(app);
+        Volume loaded = onEdt(() -> app.state().volume());
+        Path bad = dir.resolve("broken.fld");
+        Files.writeString(bad, "# AVS field file\nndim=3\ndim1=64\ndim2=64\ndim3=93\ndata=short\n\f\fshort");
+        CompletableFuture<VolumeLoader.Loaded> load = onEdt(() -> app.openVolume(bad));
+        waitFor("the error dialog", () -> GuiTestSupport.visibleDialog() != null);
+        JDialog dialog = onEdt(GuiTestSupport::visibleDialog);
+        assertNotNull(dialog);
+        String text = onEdt(() -> findText(dialog));
+        assertTrue(text.contains("broken.fld"), "the dialog names the file: " + text);
+        runOnEdt(dialog::dispose);
+        waitFor("the load to finish", load::isDone);
+        assertTrue(load.isCompletedExceptionally());
+        assertSame(loaded, onEdt(() -> app.state().volume()), "the earlier volume stays loaded");
+        runOnEdt(() -> app.state().refine());
+        Frame after = awaitCurrentFrame(app);
+        assertArrayEquals(before.argb(), after.argb(), "and is still shown");
+    }
+
+    private static String findText(java.awt.Container c) {
+        StringBuilder sb = new StringBuilder();
+        for (java.awt.Component child : c.getComponents()) {
+            if (child instanceof javax.swing.JLabel l && l.getText() != null) {
+                sb.append(l.getText()).append(' ');
+            } else if (child instanceof javax.swing.text.JTextComponent t) {
+                sb.append(t.getText()).append(' ');
+            }
+            if (child instanceof java.awt.Container inner) {
+                sb.append(findText(inner));
+            }
+        }
+        return sb.toString();
+    }
+}
