@@ -1,0 +1,43 @@
+package volvis.gui;
+
+import java.awt.Rectangle;
+import java.awt.Robot;
+import java.awt.image.BufferedImage;
+import java.nio.file.Path;
+import java.util.concurrent.TimeUnit;
+import javax.imageio.ImageIO;
+import volvis.render.Mode;
+import volvis.render.Shading;
+import volvis.render.ShadingModel;
+import volvis.render.View;
+
+/** Makes docs/images/screenshot.png: run under xvfb-run with a dataset path and the output file. */
+public final class ScreenshotTool {
+    private ScreenshotTool() {
+    }
+
+    public static void main(String[] args) throws Exception {
+        VolVisApplication app = GuiTestSupport.onEdt(() -> {
+            VolVisApplication a = new VolVisApplication(FrameRenderer.raycaster());
+            a.renderPanel().setViewSize(560, 560);
+            a.frame().pack();
+            a.frame().setLocation(0, 0);
+            a.frame().setVisible(true);
+            return a;
+        });
+        GuiTestSupport.onEdt(() -> app.openVolume(Path.of(args[0]))).get(60, TimeUnit.SECONDS);
+        GuiTestSupport.runOnEdt(() -> {
+            app.raycasterPanel().selectMode(Mode.COMPOSITE);
+            app.state().update(app.state().scene().toBuilder().view(new View(35, 20, 0, 1, 0, 0))
+                    .shading(Shading.of(ShadingModel.PHONG)).build(), false);
+            app.tabs().setSelectedIndex(2);
+        });
+        GuiTestSupport.awaitCurrentFrame(app);
+        Thread.sleep(1500);
+        Rectangle r = GuiTestSupport.onEdt(() -> app.frame().getBounds());
+        BufferedImage img = new Robot().createScreenCapture(r);
+        ImageIO.write(img, "png", Path.of(args[1]).toFile());
+        GuiTestSupport.close(app);
+        System.exit(0);
+    }
+}
