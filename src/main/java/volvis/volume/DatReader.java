@@ -36,7 +36,7 @@ final class DatReader {
         if (size != expected) {
             throw new VolumeFormatException(file, (size < expected ? "truncated" : "size mismatch") + ": header dims "
                     + HeaderFields.dimsText(dims) + " need " + expected + " bytes (6 + 2 per voxel), the file holds " + size
-                    + (size > expected ? " (" + (size - expected) + " bytes of trailing data)" : ""));
+                    + (size > expected ? " (" + HeaderFields.bytes(size - expected) + " of trailing data)" : ""));
         }
         VoxelPayload data = VoxelPayload.stored(file, HEADER_BYTES, payload, ByteOrder.LITTLE_ENDIAN);
         return VoxelDecoder.decode(file.getFileName().toString(), dims, new double[] {1, 1, 1}, ElementType.UINT16, data);

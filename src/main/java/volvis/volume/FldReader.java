@@ -58,7 +58,7 @@ final class FldReader {
                     + payload + " bytes after the header, the file holds " + available);
         }
         if (available > payload) {
-            throw new VolumeFormatException(file, (available - payload) + " bytes of trailing data after the "
+            throw new VolumeFormatException(file, HeaderFields.bytes(available - payload) + " of trailing data after the "
                     + payload + " bytes of " + HeaderFields.dimsText(dims) + " " + type.label() + " voxels (wrong dims or data type?)");
         }
         VoxelPayload data = VoxelPayload.stored(file, dataStart, payload, ByteOrder.LITTLE_ENDIAN);

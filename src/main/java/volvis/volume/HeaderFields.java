@@ -160,6 +160,11 @@ final class HeaderFields {
         return n * dims[2];
     }
 
+    /** "1 byte", "2 bytes". */
+    static String bytes(long n) {
+        return n + (n == 1 ? " byte" : " bytes");
+    }
+
     static String dimsText(int[] dims) {
         return dims[0] + "x" + dims[1] + "x" + dims[2];
     }

@@ -103,7 +103,7 @@ final class MetaImageReader {
                     + (base + Math.max(headerSize, 0) > 0 ? " after the header" : ""));
         }
         if (headerSize != -1 && available > payload) {
-            throw new VolumeFormatException(file, dataName + " holds " + (available - payload) + " bytes more than the "
+            throw new VolumeFormatException(file, dataName + " holds " + HeaderFields.bytes(available - payload) + " more than the "
                     + payload + " that " + shape + " needs (wrong DimSize or ElementType? HeaderSize = -1 reads the data"
                     + " from the end)");
         }

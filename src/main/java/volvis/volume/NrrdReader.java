@@ -77,7 +77,7 @@ final class NrrdReader {
                         + " holds " + Math.max(available, 0) + (base + Math.max(byteSkip, 0) > 0 ? " after the header" : ""));
             }
             if (byteSkip != -1 && available > payload) {
-                throw new VolumeFormatException(file, dataName + " holds " + (available - payload) + " bytes more than the "
+                throw new VolumeFormatException(file, dataName + " holds " + HeaderFields.bytes(available - payload) + " more than the "
                         + payload + " that " + shape + " needs (wrong sizes or type? 'byte skip: -1' reads the data from"
                         + " the end)");
             }

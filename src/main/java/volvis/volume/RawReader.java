@@ -25,7 +25,7 @@ final class RawReader {
         }
         if (size > expected) {
             throw new VolumeFormatException(file, "size mismatch: " + what + " needs " + expected + " bytes, the file holds "
-                    + size + " (" + (size - expected) + " bytes too many: wrong dims, type or header offset?)");
+                    + size + " (" + HeaderFields.bytes(size - expected) + " too many: wrong dims, type or header offset?)");
         }
         ElementType type = layout.type() == VoxelType.UINT8 ? ElementType.UINT8 : ElementType.UINT16;
         VoxelPayload data = VoxelPayload.stored(file, layout.headerBytes(), payload, layout.byteOrder());

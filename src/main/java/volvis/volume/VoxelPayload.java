@@ -62,7 +62,7 @@ final class VoxelPayload {
         }
         long needed = skip + length;
         if (needed / MAX_DEFLATE_RATIO > compressedBytes + 64) {
-            throw new VolumeFormatException(file, what + " needs " + needed + " bytes, but " + compressedBytes
+            throw new VolumeFormatException(file, what + " need " + needed + " bytes, but " + compressedBytes
                     + " compressed bytes cannot inflate to that much (deflate expands at most " + MAX_DEFLATE_RATIO + ":1)");
         }
         return new VoxelPayload(file, offset, skip, length, order, true);
