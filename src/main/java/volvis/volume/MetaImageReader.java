@@ -73,7 +73,7 @@ final class MetaImageReader {
                 throw h.error("HeaderSize", "-1 (data at the end) cannot be used with CompressedData = True");
             }
             if (channels > 1) {
-                throw channelError(h, file, channels);
+                throw channelError(h, channels);
             }
             long offset = base + headerSize;
             long end = dataSize;
@@ -108,14 +108,14 @@ final class MetaImageReader {
                     + " from the end)");
         }
         if (channels > 1) {
-            throw channelError(h, file, channels);
+            throw channelError(h, channels);
         }
         long offset = headerSize == -1 ? dataSize - payload : base + headerSize;
         VoxelPayload data = VoxelPayload.stored(dataFile, offset, payload, order);
         return VoxelDecoder.decode(file.getFileName().toString(), dims, spacing, type, data);
     }
 
-    private static VolumeFormatException channelError(HeaderFields h, Path file, int channels) {
+    private static VolumeFormatException channelError(HeaderFields h, int channels) {
         return h.error("ElementNumberOfChannels", channels + " channels per voxel; VolVis reads one value per voxel"
                 + " (expected 1)");
     }

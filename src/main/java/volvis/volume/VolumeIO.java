@@ -85,14 +85,9 @@ public final class VolumeIO {
             return VolumeFormat.METAIMAGE;
         }
         String name = file.getFileName().toString();
-        String ext = name.contains(".") ? name.substring(name.lastIndexOf('.') + 1).toLowerCase(Locale.ROOT) : "";
-        switch (ext) {
-            case "fld" -> { return VolumeFormat.FLD; }
-            case "nrrd", "nhdr" -> { return VolumeFormat.NRRD; }
-            case "mhd", "mha" -> { return VolumeFormat.METAIMAGE; }
-            case "dat" -> { return VolumeFormat.DAT; }
-            case "raw" -> { return VolumeFormat.RAW; }
-            default -> { }
+        Optional<VolumeFormat> byExtension = VolumeFormat.fromFileName(name);
+        if (byExtension.isPresent()) {
+            return byExtension.get();
         }
         if (DatReader.looksLikeDat(head, Files.size(file))) {
             return VolumeFormat.DAT;

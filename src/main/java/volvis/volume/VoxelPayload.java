@@ -11,6 +11,7 @@ import java.nio.channels.FileChannel;
 import java.nio.file.Path;
 import java.nio.file.StandardOpenOption;
 import java.util.zip.GZIPInputStream;
+import java.util.zip.Inflater;
 import java.util.zip.InflaterInputStream;
 import java.util.zip.ZipException;
 
@@ -51,12 +52,12 @@ final class VoxelPayload {
     }
 
     /**
-     * A zlib or gzip stream (told apart by its magic) from {@code offset} to the end of the file; after
+     * A zlib or gzip stream (told apart by its magic) in bytes {@code offset..end} of the file; after
      * inflating, {@code skip} bytes are dropped and then exactly {@code length} bytes must follow.
      */
-    static VoxelPayload deflated(Path file, long offset, long fileSize, long skip, long length, ByteOrder order,
+    static VoxelPayload deflated(Path file, long offset, long end, long skip, long length, ByteOrder order,
                                  String what) throws VolumeFormatException {
-        long compressedBytes = fileSize - offset;
+        long compressedBytes = end - offset;
         if (compressedBytes <= 0) {
             throw new VolumeFormatException(file, "no compressed data after the header (" + what + ")");
         }
@@ -72,7 +73,7 @@ final class VoxelPayload {
         return length;
     }
 
-    /** Streams the payload in chunks holding whole elements of {@code elementBytes}; the chunk's order is set. */
+    /** Streams the payload in chunks of at most 1 MiB (a multiple of 8 bytes: whole elements), in its byte order. */
     void forEachChunk(ChunkConsumer consumer) throws IOException {
         try (FileChannel ch = FileChannel.open(file, StandardOpenOption.READ)) {
             ch.position(offset);
@@ -110,7 +111,7 @@ final class VoxelPayload {
         int b1 = in.read();
         in.reset();
         boolean gzip = b0 == 0x1F && b1 == 0x8B;
-        return gzip ? new GZIPInputStream(in, 1 << 16) : new InflaterInputStream(in, new java.util.zip.Inflater(), 1 << 16);
+        return gzip ? new GZIPInputStream(in, 1 << 16) : new InflaterInputStream(in, new Inflater(), 1 << 16);
     }
 
     private void skipFully(InputStream in, long n) throws IOException {
@@ -119,18 +120,15 @@ final class VoxelPayload {
         while (left > 0) {
             int got = in.read(scratch, 0, (int) Math.min(scratch.length, left));
             if (got < 0) {
-                throw truncated(-(n - left));
+                throw new VolumeFormatException(file, "inflated data ends after " + (n - left) + " of the " + n
+                        + " bytes to skip (byte skip)");
             }
             left -= got;
         }
     }
 
     private VolumeFormatException truncated(long got) {
-        String kind = compressed ? "inflated data" : "data";
-        if (got < 0) {
-            return new VolumeFormatException(file, kind + " ends after " + (-got) + " of the " + skipAfterInflate
-                    + " bytes to skip (byte skip)");
-        }
-        return new VolumeFormatException(file, "truncated: " + kind + " ends after " + got + " of " + length + " bytes");
+        return new VolumeFormatException(file, "truncated: " + (compressed ? "inflated data" : "data") + " ends after "
+                + got + " of " + length + " bytes");
     }
 }

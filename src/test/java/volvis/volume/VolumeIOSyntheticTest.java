@@ -2,6 +2,7 @@ package volvis.volume;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.ByteArrayOutputStream;
@@ -207,7 +208,7 @@ class VolumeIOSyntheticTest {
     void guessRawLayoutsFindsCubesSlicesAndLeadingDims() throws IOException {
         List<RawLayout> cube = VolumeIO.guessRawLayouts(write(dir, "cube.bin", new byte[16 * 16 * 16]));
         assertEquals(new RawLayout(new int[] {16, 16, 16}, VoxelType.UINT8, ByteOrder.LITTLE_ENDIAN, 0), cube.get(0));
-        assertTrue(cube.contains(new RawLayout(new int[] {64, 64, 1}, VoxelType.UINT8, ByteOrder.LITTLE_ENDIAN, 0)) == false,
+        assertFalse(cube.contains(new RawLayout(new int[] {64, 64, 1}, VoxelType.UINT8, ByteOrder.LITTLE_ENDIAN, 0)),
                 "degenerate axes are not offered");
         List<RawLayout> slices = VolumeIO.guessRawLayouts(write(dir, "slices.bin", new byte[2 * 64 * 64 * 10]));
         assertTrue(slices.contains(new RawLayout(new int[] {64, 64, 10}, VoxelType.UINT16, ByteOrder.LITTLE_ENDIAN, 0)));
@@ -380,6 +381,15 @@ class VolumeIOSyntheticTest {
         assertEquals(VolumeFormat.FLD, VolumeIO.detectFormat(c));
         assertSignal8(VolumeIO.read(c));
         assertEquals(VolumeFormat.RAW, VolumeIO.detectFormat(write(dir, "vol_5x4x3.img", u8(N))));
+    }
+
+    @Test
+    void extensionsNameTheirFormat() {
+        assertEquals(VolumeFormat.METAIMAGE, VolumeFormat.fromFileName("Brain.MHA").orElseThrow());
+        assertEquals(VolumeFormat.NRRD, VolumeFormat.fromFileName("x.nhdr").orElseThrow());
+        assertEquals(VolumeFormat.FLD, VolumeFormat.fromFileName("carp8.fld").orElseThrow());
+        assertTrue(VolumeFormat.fromFileName("archive.raw.gz").isEmpty());
+        assertTrue(VolumeFormat.fromFileName("README").isEmpty());
     }
 
     @Test
