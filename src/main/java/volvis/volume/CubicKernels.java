@@ -133,13 +133,18 @@ final class CubicKernels {
                                     double wy0, double wy1, double wy2, double wy3,
                                     int x0, int x1, int x2, int x3, double wx0, double wx1, double wx2, double wx3) {
             int r0 = z + y0;
+            double s0 = wx0 * (d[r0 + x0] & 0xFF) + wx1 * (d[r0 + x1] & 0xFF)
+                    + wx2 * (d[r0 + x2] & 0xFF) + wx3 * (d[r0 + x3] & 0xFF);
             int r1 = z + y1;
+            double s1 = wx0 * (d[r1 + x0] & 0xFF) + wx1 * (d[r1 + x1] & 0xFF)
+                    + wx2 * (d[r1 + x2] & 0xFF) + wx3 * (d[r1 + x3] & 0xFF);
             int r2 = z + y2;
+            double s2 = wx0 * (d[r2 + x0] & 0xFF) + wx1 * (d[r2 + x1] & 0xFF)
+                    + wx2 * (d[r2 + x2] & 0xFF) + wx3 * (d[r2 + x3] & 0xFF);
             int r3 = z + y3;
-            return wy0 * (wx0 * (d[r0 + x0] & 0xFF) + wx1 * (d[r0 + x1] & 0xFF) + wx2 * (d[r0 + x2] & 0xFF) + wx3 * (d[r0 + x3] & 0xFF))
-                    + wy1 * (wx0 * (d[r1 + x0] & 0xFF) + wx1 * (d[r1 + x1] & 0xFF) + wx2 * (d[r1 + x2] & 0xFF) + wx3 * (d[r1 + x3] & 0xFF))
-                    + wy2 * (wx0 * (d[r2 + x0] & 0xFF) + wx1 * (d[r2 + x1] & 0xFF) + wx2 * (d[r2 + x2] & 0xFF) + wx3 * (d[r2 + x3] & 0xFF))
-                    + wy3 * (wx0 * (d[r3 + x0] & 0xFF) + wx1 * (d[r3 + x1] & 0xFF) + wx2 * (d[r3 + x2] & 0xFF) + wx3 * (d[r3 + x3] & 0xFF));
+            double s3 = wx0 * (d[r3 + x0] & 0xFF) + wx1 * (d[r3 + x1] & 0xFF)
+                    + wx2 * (d[r3 + x2] & 0xFF) + wx3 * (d[r3 + x3] & 0xFF);
+            return wy0 * s0 + wy1 * s1 + wy2 * s2 + wy3 * s3;
         }
 
         /** The same slice for 16-bit unsigned data. */
@@ -147,13 +152,18 @@ final class CubicKernels {
                                     double wy0, double wy1, double wy2, double wy3,
                                     int x0, int x1, int x2, int x3, double wx0, double wx1, double wx2, double wx3) {
             int r0 = z + y0;
+            double s0 = wx0 * (d[r0 + x0] & 0xFFFF) + wx1 * (d[r0 + x1] & 0xFFFF)
+                    + wx2 * (d[r0 + x2] & 0xFFFF) + wx3 * (d[r0 + x3] & 0xFFFF);
             int r1 = z + y1;
+            double s1 = wx0 * (d[r1 + x0] & 0xFFFF) + wx1 * (d[r1 + x1] & 0xFFFF)
+                    + wx2 * (d[r1 + x2] & 0xFFFF) + wx3 * (d[r1 + x3] & 0xFFFF);
             int r2 = z + y2;
+            double s2 = wx0 * (d[r2 + x0] & 0xFFFF) + wx1 * (d[r2 + x1] & 0xFFFF)
+                    + wx2 * (d[r2 + x2] & 0xFFFF) + wx3 * (d[r2 + x3] & 0xFFFF);
             int r3 = z + y3;
-            return wy0 * (wx0 * (d[r0 + x0] & 0xFFFF) + wx1 * (d[r0 + x1] & 0xFFFF) + wx2 * (d[r0 + x2] & 0xFFFF) + wx3 * (d[r0 + x3] & 0xFFFF))
-                    + wy1 * (wx0 * (d[r1 + x0] & 0xFFFF) + wx1 * (d[r1 + x1] & 0xFFFF) + wx2 * (d[r1 + x2] & 0xFFFF) + wx3 * (d[r1 + x3] & 0xFFFF))
-                    + wy2 * (wx0 * (d[r2 + x0] & 0xFFFF) + wx1 * (d[r2 + x1] & 0xFFFF) + wx2 * (d[r2 + x2] & 0xFFFF) + wx3 * (d[r2 + x3] & 0xFFFF))
-                    + wy3 * (wx0 * (d[r3 + x0] & 0xFFFF) + wx1 * (d[r3 + x1] & 0xFFFF) + wx2 * (d[r3 + x2] & 0xFFFF) + wx3 * (d[r3 + x3] & 0xFFFF));
+            double s3 = wx0 * (d[r3 + x0] & 0xFFFF) + wx1 * (d[r3 + x1] & 0xFFFF)
+                    + wx2 * (d[r3 + x2] & 0xFFFF) + wx3 * (d[r3 + x3] & 0xFFFF);
+            return wy0 * s0 + wy1 * s1 + wy2 * s2 + wy3 * s3;
         }
     }
 }

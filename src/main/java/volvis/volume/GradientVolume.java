@@ -8,12 +8,21 @@ import java.util.stream.IntStream;
  *
  * <p>Stored as one interleaved float array (x, y, z per voxel: 12 bytes a voxel, against the
  * skeleton's one object per voxel), computed in parallel over slices. Obtain it through
- * {@link Volume#gradients()}, which computes it once on first use.
+ * {@link Volume#gradients()}, which computes it once on first use. Immutable and thread-safe; the
+ * sampling methods allocate nothing.
  */
 public final class GradientVolume {
     private final int dimX;
     private final int dimY;
     private final int dimZ;
+    private final int strideZ;
+    // Trilinear cell geometry, as in TrilinearSampler: last lower corner and upper-corner offset per axis.
+    private final int lastX;
+    private final int lastY;
+    private final int lastZ;
+    private final int stepX;
+    private final int stepY;
+    private final int stepZ;
     private final float[] components;
     private final float maxMagnitude;
 
@@ -21,6 +30,13 @@ public final class GradientVolume {
         this.dimX = dimX;
         this.dimY = dimY;
         this.dimZ = dimZ;
+        this.strideZ = dimX * dimY;
+        this.lastX = Math.max(dimX - 2, 0);
+        this.lastY = Math.max(dimY - 2, 0);
+        this.lastZ = Math.max(dimZ - 2, 0);
+        this.stepX = dimX > 1 ? 3 : 0;
+        this.stepY = dimY > 1 ? 3 * dimX : 0;
+        this.stepZ = dimZ > 1 ? 3 * strideZ : 0;
         this.components = components;
         this.maxMagnitude = maxMagnitude;
     }
@@ -30,44 +46,54 @@ public final class GradientVolume {
         int nx = v.dimX();
         int ny = v.dimY();
         int nz = v.dimZ();
-        double sx = v.spacing(0);
-        double sy = v.spacing(1);
-        double sz = v.spacing(2);
+        int strideZ = nx * ny;
+        byte[] bytes = v.rawBytes();
+        short[] shorts = v.rawShorts();
+        // Per axis: 1/(2h) between interior neighbours, 1/h for the one-sided border difference.
+        double[] centre = {0.5 / v.spacing(0), 0.5 / v.spacing(1), 0.5 / v.spacing(2)};
+        double[] border = {1 / v.spacing(0), 1 / v.spacing(1), 1 / v.spacing(2)};
         float[] g = new float[3 * v.voxelCount()];
-        double[] sliceMax = new double[nz];
+        float[] sliceMax = new float[nz];
         IntStream.range(0, nz).parallel().forEach(z -> {
-            double localMax = 0;
+            // Along an axis with one voxel lo == hi, so the difference (and the gradient) is 0.
+            int zLo = z > 0 ? -strideZ : 0;
+            int zHi = z < nz - 1 ? strideZ : 0;
+            double zScale = z > 0 && z < nz - 1 ? centre[2] : border[2];
+            float localMax = 0;
             for (int y = 0; y < ny; y++) {
+                int yLo = y > 0 ? -nx : 0;
+                int yHi = y < ny - 1 ? nx : 0;
+                double yScale = y > 0 && y < ny - 1 ? centre[1] : border[1];
+                int row = nx * y + strideZ * z;
                 for (int x = 0; x < nx; x++) {
-                    double gx = difference(v, x, y, z, 0, nx, sx);
-                    double gy = difference(v, x, y, z, 1, ny, sy);
-                    double gz = difference(v, x, y, z, 2, nz, sz);
-                    int o = 3 * v.index(x, y, z);
-                    g[o] = (float) gx;
-                    g[o + 1] = (float) gy;
-                    g[o + 2] = (float) gz;
-                    localMax = Math.max(localMax, Math.sqrt(gx * gx + gy * gy + gz * gz));
+                    int i = row + x;
+                    int xLo = x > 0 ? -1 : 0;
+                    int xHi = x < nx - 1 ? 1 : 0;
+                    double xScale = x > 0 && x < nx - 1 ? centre[0] : border[0];
+                    float gx = (float) ((value(bytes, shorts, i + xHi) - value(bytes, shorts, i + xLo)) * xScale);
+                    float gy = (float) ((value(bytes, shorts, i + yHi) - value(bytes, shorts, i + yLo)) * yScale);
+                    float gz = (float) ((value(bytes, shorts, i + zHi) - value(bytes, shorts, i + zLo)) * zScale);
+                    g[3 * i] = gx;
+                    g[3 * i + 1] = gy;
+                    g[3 * i + 2] = gz;
+                    localMax = Math.max(localMax, length(gx, gy, gz));
                 }
             }
             sliceMax[z] = localMax;
         });
-        double max = 0;
-        for (double m : sliceMax) {
+        float max = 0;
+        for (float m : sliceMax) {
             max = Math.max(max, m);
         }
-        return new GradientVolume(nx, ny, nz, g, (float) max);
+        return new GradientVolume(nx, ny, nz, g, max);
     }
 
-    private static double difference(Volume v, int x, int y, int z, int axis, int n, double h) {
-        if (n < 2) {
-            return 0;
-        }
-        int c = axis == 0 ? x : axis == 1 ? y : z;
-        int lo = Math.max(c - 1, 0);
-        int hi = Math.min(c + 1, n - 1);
-        int fLo = axis == 0 ? v.value(lo, y, z) : axis == 1 ? v.value(x, lo, z) : v.value(x, y, lo);
-        int fHi = axis == 0 ? v.value(hi, y, z) : axis == 1 ? v.value(x, hi, z) : v.value(x, y, hi);
-        return (fHi - fLo) / ((hi - lo) * h);
+    private static int value(byte[] bytes, short[] shorts, int i) {
+        return bytes != null ? bytes[i] & 0xFF : shorts[i] & 0xFFFF;
+    }
+
+    private static float length(float gx, float gy, float gz) {
+        return (float) Math.sqrt((double) gx * gx + (double) gy * gy + (double) gz * gz);
     }
 
     public int dimX() {
@@ -84,20 +110,25 @@ public final class GradientVolume {
 
     /** The gradient at voxel (x, y, z) as a value object (the skeleton's accessor; allocates). */
     public VoxelGradient getGradient(int x, int y, int z) {
-        int o = 3 * (x + dimX * (y + dimY * z));
+        int o = offset(x, y, z);
         return VoxelGradient.of(components[o], components[o + 1], components[o + 2]);
+    }
+
+    /** The gradient at voxel (x, y, z), written to {@code out[0..2]}; no allocation. */
+    public void gradient(int x, int y, int z, double[] out) {
+        int o = offset(x, y, z);
+        out[0] = components[o];
+        out[1] = components[o + 1];
+        out[2] = components[o + 2];
     }
 
     /** The gradient length at voxel (x, y, z). */
     public float magnitude(int x, int y, int z) {
-        int o = 3 * (x + dimX * (y + dimY * z));
-        float gx = components[o];
-        float gy = components[o + 1];
-        float gz = components[o + 2];
-        return (float) Math.sqrt(gx * gx + gy * gy + gz * gz);
+        int o = offset(x, y, z);
+        return length(components[o], components[o + 1], components[o + 2]);
     }
 
-    /** The largest gradient length over all voxels. */
+    /** The largest gradient length over all voxels (0 for a constant volume). */
     public float maxMagnitude() {
         return maxMagnitude;
     }
@@ -107,47 +138,69 @@ public final class GradientVolume {
      * {@code out[0..2]}; no allocation.
      */
     public void interpolate(double x, double y, double z, double[] out) {
-        x = clamp(x, dimX - 1);
-        y = clamp(y, dimY - 1);
-        z = clamp(z, dimZ - 1);
-        int x0 = Math.min((int) x, Math.max(dimX - 2, 0));
-        int y0 = Math.min((int) y, Math.max(dimY - 2, 0));
-        int z0 = Math.min((int) z, Math.max(dimZ - 2, 0));
-        double fx = x - x0;
-        double fy = y - y0;
-        double fz = z - z0;
-        int x1 = Math.min(x0 + 1, dimX - 1);
-        int y1 = Math.min(y0 + 1, dimY - 1);
-        int z1 = Math.min(z0 + 1, dimZ - 1);
-        for (int c = 0; c < 3; c++) {
-            double c00 = lerp(at(x0, y0, z0, c), at(x1, y0, z0, c), fx);
-            double c10 = lerp(at(x0, y1, z0, c), at(x1, y1, z0, c), fx);
-            double c01 = lerp(at(x0, y0, z1, c), at(x1, y0, z1, c), fx);
-            double c11 = lerp(at(x0, y1, z1, c), at(x1, y1, z1, c), fx);
-            out[c] = lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz);
-        }
+        x = CubicKernels.clampToGrid(x, dimX - 1);
+        y = CubicKernels.clampToGrid(y, dimY - 1);
+        z = CubicKernels.clampToGrid(z, dimZ - 1);
+        int ix = Math.min((int) x, lastX);
+        int iy = Math.min((int) y, lastY);
+        int iz = Math.min((int) z, lastZ);
+        int o = 3 * (ix + dimX * iy + strideZ * iz);
+        out[0] = trilinear(o, x - ix, y - iy, z - iz);
+        out[1] = trilinear(o + 1, x - ix, y - iy, z - iz);
+        out[2] = trilinear(o + 2, x - ix, y - iy, z - iz);
+    }
+
+    /** The length of the trilinearly interpolated gradient at (x, y, z) (SCENE.md's |g|); no allocation. */
+    public double interpolatedMagnitude(double x, double y, double z) {
+        x = CubicKernels.clampToGrid(x, dimX - 1);
+        y = CubicKernels.clampToGrid(y, dimY - 1);
+        z = CubicKernels.clampToGrid(z, dimZ - 1);
+        int ix = Math.min((int) x, lastX);
+        int iy = Math.min((int) y, lastY);
+        int iz = Math.min((int) z, lastZ);
+        int o = 3 * (ix + dimX * iy + strideZ * iz);
+        double gx = trilinear(o, x - ix, y - iy, z - iz);
+        double gy = trilinear(o + 1, x - ix, y - iy, z - iz);
+        double gz = trilinear(o + 2, x - ix, y - iy, z - iz);
+        return Math.sqrt(gx * gx + gy * gy + gz * gz);
+    }
+
+    /** One component trilinearly interpolated in the cell whose lower corner's component is at {@code o}. */
+    private double trilinear(int o, double fx, double fy, double fz) {
+        float[] g = components;
+        int dx = stepX;
+        int dy = stepY;
+        int dz = stepZ;
+        double c00 = g[o] + fx * (g[o + dx] - g[o]);
+        double c10 = g[o + dy] + fx * (g[o + dx + dy] - g[o + dy]);
+        double c01 = g[o + dz] + fx * (g[o + dx + dz] - g[o + dz]);
+        double c11 = g[o + dy + dz] + fx * (g[o + dx + dy + dz] - g[o + dy + dz]);
+        double c0 = c00 + fy * (c10 - c00);
+        double c1 = c01 + fy * (c11 - c01);
+        return c0 + fz * (c1 - c0);
     }
 
     /** The gradient of the nearest voxel, floor(x + 0.5) per axis, clamp-to-edge, written to {@code out[0..2]}. */
     public void nearest(double x, double y, double z, double[] out) {
-        int ix = (int) Math.floor(clamp(x, dimX - 1) + 0.5);
-        int iy = (int) Math.floor(clamp(y, dimY - 1) + 0.5);
-        int iz = (int) Math.floor(clamp(z, dimZ - 1) + 0.5);
-        int o = 3 * (Math.min(ix, dimX - 1) + dimX * (Math.min(iy, dimY - 1) + dimY * Math.min(iz, dimZ - 1)));
+        int ix = (int) (CubicKernels.clampToGrid(x, dimX - 1) + 0.5);
+        int iy = (int) (CubicKernels.clampToGrid(y, dimY - 1) + 0.5);
+        int iz = (int) (CubicKernels.clampToGrid(z, dimZ - 1) + 0.5);
+        int o = 3 * (ix + dimX * iy + strideZ * iz);
         out[0] = components[o];
         out[1] = components[o + 1];
         out[2] = components[o + 2];
     }
 
-    private double at(int x, int y, int z, int c) {
-        return components[3 * (x + dimX * (y + dimY * z)) + c];
+    /** The interleaved components (gx, gy, gz per voxel, x fastest) for fast paths and GPU upload; do not modify. */
+    public float[] rawComponents() {
+        return components;
     }
 
-    private static double clamp(double t, int hi) {
-        return t < 0 ? 0 : (t > hi ? hi : t);
-    }
-
-    private static double lerp(double a, double b, double t) {
-        return a + (b - a) * t;
+    private int offset(int x, int y, int z) {
+        if (x < 0 || x >= dimX || y < 0 || y >= dimY || z < 0 || z >= dimZ) {
+            throw new IndexOutOfBoundsException("voxel (" + x + ", " + y + ", " + z + ") outside "
+                    + dimX + "x" + dimY + "x" + dimZ);
+        }
+        return 3 * (x + dimX * (y + dimY * z));
     }
 }
