@@ -11,9 +11,9 @@ import volvis.volume.Phantoms;
 import volvis.volume.Volume;
 import volvis.volume.VolumeIO;
 
-/** {@code volvis generate KIND --size N -o FILE.fld}: writes a synthetic test volume as an AVS field file. */
+/** {@code volvis generate KIND --size N|XxYxZ -o FILE.fld}: writes a synthetic test volume as an AVS field file. */
 final class GenerateCommand implements Command {
-    static final String USAGE = "generate KIND --size N -o FILE.fld   (KIND: " + String.join(", ", Phantoms.kinds()) + ")";
+    static final String USAGE = "generate KIND --size N|XxYxZ -o FILE.fld   (KIND: " + String.join(", ", Phantoms.kinds()) + ")";
 
     @Override
     public String name() {
@@ -35,15 +35,33 @@ final class GenerateCommand implements Command {
         if (!args.has("--size")) {
             throw args.problem("missing --size");
         }
-        int size = args.intValue("--size", 0, 2);
+        int[] dims = sizeValue(args);
         Path output = Path.of(args.required("--output"));
         if (!output.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".fld")) {
             throw args.problem("generate writes AVS field files: the output name must end in .fld, got " + output);
         }
-        Volume volume = Phantoms.create(kind, size);
+        Volume volume = Phantoms.create(kind, dims[0], dims[1], dims[2]);
         VolumeIO.writeFld(volume, output);
         out.println("wrote " + output + ": " + kind + " " + volume.dimX() + " x " + volume.dimY() + " x "
                 + volume.dimZ() + " " + volume.type().key() + ", values " + volume.min() + " .. " + volume.max());
         return 0;
+    }
+
+    /** {@code --size N} for an N×N×N cube, or {@code --size XxYxZ}; every side at least 2. */
+    private static int[] sizeValue(Args args) {
+        String v = args.required("--size");
+        int[] dims;
+        if (v.contains("x") || v.contains(",")) {
+            dims = args.dimsValue("--size");
+        } else {
+            int n = args.intValue("--size", 0, 2);
+            dims = new int[] {n, n, n};
+        }
+        for (int d : dims) {
+            if (d < 2) {
+                throw args.problem("--size sides must be at least 2, got '" + v + "'");
+            }
+        }
+        return dims;
     }
 }

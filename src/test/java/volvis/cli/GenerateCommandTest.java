@@ -5,7 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Path;
-import org.junit.jupiter.api.Tag;
+import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.MethodSource;
 import org.junit.jupiter.api.io.TempDir;
@@ -13,9 +13,7 @@ import volvis.volume.Phantoms;
 import volvis.volume.Volume;
 import volvis.volume.VolumeIO;
 
-/** {@code volvis generate}: waits on the phantoms and on the .fld reader (to read the file back). */
-@Tag("needs-phantoms")
-@Tag("needs-volume-readers")
+/** {@code volvis generate}: the written file holds the phantom voxel for voxel. */
 class GenerateCommandTest {
     @TempDir
     Path dir;
@@ -39,5 +37,22 @@ class GenerateCommandTest {
         assertEquals(expected.type(), written.type());
         assertArrayEquals(expected.spacing(), written.spacing(), 1e-9);
         assertArrayEquals(expected.toIntArray(), written.toIntArray());
+    }
+
+    @Test
+    void writesNonCubicSizes() throws Exception {
+        Path file = dir.resolve("ct.fld");
+        CliResult r = CliResult.run("generate", "ct-phantom", "--size", "12x10x7", "-o", file.toString());
+        assertEquals(Main.OK, r.status(), r.toString());
+        Volume written = VolumeIO.read(file);
+        assertArrayEquals(new int[] {12, 10, 7}, written.dims());
+        assertArrayEquals(Phantoms.create("ct-phantom", 12, 10, 7).toIntArray(), written.toIntArray());
+    }
+
+    @Test
+    void rejectsASideBelowTwo() {
+        CliResult r = CliResult.run("generate", "sphere", "--size", "8x1x8", "-o", dir.resolve("s.fld").toString());
+        assertEquals(2, r.status(), r.toString());
+        assertTrue(r.err().contains("--size"), r.toString());
     }
 }
