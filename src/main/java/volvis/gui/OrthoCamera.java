@@ -1,40 +1,34 @@
 package volvis.gui;
 
 import org.apache.commons.math3.geometry.euclidean.threed.Vector3D;
+import volvis.render.Camera;
 import volvis.render.View;
 
 /**
- * SCENE.md's orthographic camera for one view, volume box and image size: the basis W, U, V, the
- * pixel size s and the mapping between physical points and (continuous) pixel coordinates. The
- * bounding box overlay uses it so that it lines up with the rays exactly.
+ * The renderer's orthographic {@link Camera} seen from the GUI: its basis as vectors and the mapping
+ * between physical points and (continuous) pixel coordinates. The bounding-box overlay and the
+ * trackball use it, so the box lines up with the rays exactly (one camera, not two).
  */
 public final class OrthoCamera {
+    private final Camera camera;
     private final Vector3D u;
     private final Vector3D v;
     private final Vector3D w;
     private final Vector3D centre;
-    private final double pixelSize;
     private final View view;
     private final int width;
     private final int height;
 
     /** @param extent the box's physical extent (dim - 1)·spacing along x, y, z */
     public OrthoCamera(View view, double[] extent, int width, int height) {
+        this.camera = new Camera(view, extent, width, height);
         this.view = view;
         this.width = width;
         this.height = height;
-        double a = Math.toRadians(view.azimuth());
-        double e = Math.toRadians(view.elevation());
-        double r = Math.toRadians(view.roll());
-        Vector3D w0 = new Vector3D(Math.sin(a) * Math.cos(e), Math.sin(e), Math.cos(a) * Math.cos(e));
-        Vector3D u0 = new Vector3D(Math.cos(a), 0, -Math.sin(a));
-        Vector3D v0 = w0.crossProduct(u0);
-        this.w = w0;
-        this.u = u0.scalarMultiply(Math.cos(r)).add(v0.scalarMultiply(Math.sin(r)));
-        this.v = u0.scalarMultiply(-Math.sin(r)).add(v0.scalarMultiply(Math.cos(r)));
+        this.u = new Vector3D(camera.u());
+        this.v = new Vector3D(camera.v());
+        this.w = new Vector3D(camera.w());
         this.centre = new Vector3D(extent[0] / 2, extent[1] / 2, extent[2] / 2);
-        double diagonal = Math.sqrt(extent[0] * extent[0] + extent[1] * extent[1] + extent[2] * extent[2]);
-        this.pixelSize = diagonal / (Math.min(width, height) * view.zoom());
     }
 
     public Vector3D u() {
@@ -54,14 +48,14 @@ public final class OrthoCamera {
     }
 
     public double pixelSize() {
-        return pixelSize;
+        return camera.pixelSize();
     }
 
     /** The point on the plane through the centre where pixel (px, py)'s ray passes (SCENE.md). */
     public Vector3D rayOrigin(int px, int py) {
-        double du = view.panX() + (px + 0.5 - width / 2.0) * pixelSize;
-        double dv = view.panY() + (height / 2.0 - py - 0.5) * pixelSize;
-        return centre.add(u.scalarMultiply(du)).add(v.scalarMultiply(dv));
+        double[] p = new double[3];
+        camera.worldFromImage(px + 0.5, py + 0.5, p);
+        return new Vector3D(p);
     }
 
     /**
@@ -70,8 +64,8 @@ public final class OrthoCamera {
      */
     public double[] project(Vector3D p) {
         Vector3D d = p.subtract(centre);
-        double x = width / 2.0 + (d.dotProduct(u) - view.panX()) / pixelSize;
-        double y = height / 2.0 - (d.dotProduct(v) - view.panY()) / pixelSize;
+        double x = width / 2.0 + (d.dotProduct(u) - view.panX()) / camera.pixelSize();
+        double y = height / 2.0 - (d.dotProduct(v) - view.panY()) / camera.pixelSize();
         return new double[] {x, y};
     }
 
