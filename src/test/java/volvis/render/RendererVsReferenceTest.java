@@ -13,11 +13,13 @@ import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.DynamicContainer;
 import org.junit.jupiter.api.DynamicNode;
 import org.junit.jupiter.api.DynamicTest;
+import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.TestFactory;
 import volvis.render.reference.ReferenceComparison;
 import volvis.render.reference.ReferenceImage;
 import volvis.render.reference.ReferenceRenderer;
 import volvis.render.reference.ReferenceVolumes;
+import volvis.render.reference.ReferenceVoxelField;
 import volvis.volume.Filter;
 import volvis.volume.Volume;
 
@@ -56,7 +58,10 @@ class RendererVsReferenceTest {
 
     /** One volume to compare on, with its view and the settings its scenes use. */
     private record Case(String name, Volume volume, double[] sceneSpacing, View view, int side, Double step,
-                        boolean allShadings) {
+                        boolean allShadings, double knissTop) {
+        Case(String name, Volume volume, double[] sceneSpacing, View view, int side, Double step, boolean allShadings) {
+            this(name, volume, sceneSpacing, view, side, step, allShadings, 0.9);
+        }
     }
 
     private static List<Case> syntheticCases() {
@@ -65,8 +70,11 @@ class RendererVsReferenceTest {
                 new Case("smooth20", ReferenceVolumes.randomSmooth(20, 42), null, new View(35, 25, 10, 1.2, 0.4, -0.3),
                         48, 0.8, true),
                 new Case("sphere20", ReferenceVolumes.sphere(20), null, View.DEFAULT, 48, null, false),
-                new Case("ramp16", ReferenceVolumes.ramp(16), null, new View(90, 0, 0, 1, 0, 0), 48, 1.7, false),
-                new Case("tiny2", ReferenceVolumes.tiny(), null, new View(20, -30, 0, 1, 0, 0), 48, 0.25, false),
+                // |g| = G everywhere on a ramp: the Kniss widget's top clip goes above G, else nothing shows.
+                new Case("ramp16", ReferenceVolumes.ramp(16), null, new View(90, 0, 0, 1, 0, 0), 48, 1.7, false, 2),
+                // Not elevation 30 here: sin 30° = 1/2 with step 0.25 puts samples exactly on y = 0.5, a tie of the
+                // nearest filter that float rounding breaks either way (both renderers are right there).
+                new Case("tiny2", ReferenceVolumes.tiny(), null, new View(23, -31, 0, 1, 0, 0), 48, 0.25, false),
                 // The spacing comes from the scene here, so both renderers must apply it.
                 new Case("aniso", aniso.withSpacing(new double[] {1, 1, 1}), aniso.spacing(),
                         new View(-60, 40, 0, 1.1, 0, 0), 48, null, false));
@@ -109,6 +117,89 @@ class RendererVsReferenceTest {
         return realCases().stream().map(RendererVsReferenceTest::container);
     }
 
+    /**
+     * The issue's hard cases, each against the reference: axis views, zero gradients, iso outside the
+     * value range, opacity 1 and 1e-6 everywhere, extreme steps, data near 65535, tricubic overshoot,
+     * a 2×2×N volume; and the scenes of the full case once more without early termination, where the
+     * only allowed differences left are float gradients and table error, so the mean must be far lower.
+     */
+    @TestFactory
+    Stream<DynamicNode> hardCases() {
+        Assumptions.assumeTrue(productionAvailable(), "the production ray caster is not built yet");
+        List<DynamicTest> tests = new ArrayList<>();
+        Volume smooth = ReferenceVolumes.randomSmooth(20, 42);
+        Volume sphere = ReferenceVolumes.sphere(16);
+        Scene.Builder base = Scene.builder(Path.of("hard")).image(32, 32).background(BACKGROUND);
+        View[] axisViews = {View.DEFAULT, new View(90, 0, 0, 1, 0, 0), new View(180, 0, 0, 1, 0, 0),
+            new View(270, 0, 0, 1, 0, 0), new View(0, 90, 0, 1, 0, 0), new View(0, -90, 0, 1, 0, 0), new View(0, 0, 90, 1, 0, 0)};
+        for (View view : axisViews) {
+            for (Mode mode : new Mode[] {Mode.MIP, Mode.COMPOSITE, Mode.ISOSURFACE}) {
+                Scene sc = base.view(view).mode(mode).shading(Shading.of(ShadingModel.PHONG)).build();
+                tests.add(test("axis view " + view.azimuth() + "/" + view.elevation() + "/" + view.roll() + " " + mode.key(),
+                        sphere, sc, options()));
+            }
+        }
+        base.view(new View(30, 20, 0, 1, 0, 0));
+        Volume constant = ReferenceVolumes.of("constant", new int[] {6, 6, 6}, new double[] {1, 1, 1}, false, (i, j, k) -> 77);
+        tests.add(test("constant composite phong", constant, base.mode(Mode.COMPOSITE)
+                .transferFunction(new TransferFunction(List.of(new ControlPoint(77, new Color3(0.5, 0.7, 0.9), 0.3))))
+                .shading(Shading.of(ShadingModel.PHONG)).build(), options()));
+        tests.add(test("constant iso = value, phong", constant, base.mode(Mode.ISOSURFACE)
+                .iso(new IsoSettings(77.0, Color3.WHITE, true)).build(), options()));
+        tests.add(test("constant levoy at fv", constant, base.mode(Mode.LEVOY)
+                .levoy(new LevoySettings(77, 1, 0.4, Color3.WHITE)).build(), options()));
+        tests.add(test("constant kniss (G = 0)", constant, base.mode(Mode.KNISS)
+                .kniss(new KnissSettings(77, 10, 0, 100, 0.4, Color3.WHITE)).build(), options()));
+        tests.add(test("iso above max", smooth, base.mode(Mode.ISOSURFACE).iso(new IsoSettings(1e4, Color3.WHITE, true)).build(), options()));
+        tests.add(test("iso below min", smooth, base.mode(Mode.ISOSURFACE).iso(new IsoSettings(-1.0, Color3.WHITE, true)).build(), options()));
+        TransferFunction opaque = new TransferFunction(List.of(new ControlPoint(0, new Color3(1, 0.2, 0.1), 1),
+                new ControlPoint(255, new Color3(0.1, 0.9, 0.4), 1)));
+        tests.add(test("opacity 1 everywhere, gooch", smooth, base.mode(Mode.COMPOSITE).transferFunction(opaque)
+                .shading(Shading.of(ShadingModel.GOOCH)).build(), options()));
+        TransferFunction faint = new TransferFunction(List.of(new ControlPoint(0, new Color3(1, 0.2, 0.1), 1e-6),
+                new ControlPoint(255, new Color3(0.1, 0.9, 0.4), 1e-6)));
+        tests.add(test("opacity 1e-6 everywhere, step 0.01", smooth, base.mode(Mode.COMPOSITE).transferFunction(faint)
+                .shading(Shading.NONE).step(0.01).build(), options()));
+        tests.add(test("step 50 voxels, composite", smooth, base.mode(Mode.COMPOSITE).transferFunction(null).step(50.0).build(), options()));
+        tests.add(test("step 50 voxels, iso", smooth, base.mode(Mode.ISOSURFACE).iso(IsoSettings.DEFAULT).step(50.0).build(), options()));
+        base.step(null);
+        Volume high = ReferenceVolumes.of("near65535", new int[] {12, 12, 12}, new double[] {1, 1, 1}, true,
+                (i, j, k) -> 65535 - 40.0 * ((i - 5.5) * (i - 5.5) + (j - 5.5) * (j - 5.5) + (k - 5.5) * (k - 5.5)));
+        for (Mode mode : new Mode[] {Mode.MIP, Mode.COMPOSITE, Mode.ISOSURFACE}) {
+            tests.add(test("uint16 near 65535 " + mode.key(), high, base.mode(mode).interpolation(Filter.TRICUBIC).build(), options()));
+        }
+        Volume edge = ReferenceVolumes.of("edge", new int[] {12, 12, 12}, new double[] {1, 1, 1}, false, (i, j, k) -> i + j < 11 ? 5 : 250);
+        for (Mode mode : new Mode[] {Mode.SLICER, Mode.MIP, Mode.COMPOSITE, Mode.ISOSURFACE, Mode.LEVOY}) {
+            tests.add(test("tricubic overshoot at an edge " + mode.key(), edge, base.mode(mode).interpolation(Filter.TRICUBIC)
+                    .levoy(new LevoySettings(240, 0.5, 0.8, Color3.WHITE)).shading(Shading.of(ShadingModel.BLINN)).build(), options()));
+        }
+        Volume column = ReferenceVolumes.of("2x2x30", new int[] {2, 2, 30}, new double[] {1, 1, 1}, false, (i, j, k) -> 8 * k + 20 * i);
+        for (Mode mode : new Mode[] {Mode.MIP, Mode.COMPOSITE, Mode.ISOSURFACE}) {
+            tests.add(test("2x2x30 " + mode.key(), column, base.mode(mode).interpolation(Filter.TRILINEAR)
+                    .view(new View(80, 10, 0, 1, 0, 0)).build(), options()));
+        }
+        RenderOptions noTermination = options().withEarlyTermination(1);
+        Case full = syntheticCases().get(0);
+        for (Scene sc : scenes(full)) {
+            if (sc.mode() == Mode.COMPOSITE || sc.mode() == Mode.LEVOY || sc.mode() == Mode.KNISS) {
+                tests.add(DynamicTest.dynamicTest("no early termination " + describe(sc),
+                        () -> compare("no early termination " + full.name + " " + describe(sc), full.volume, sc,
+                                noTermination, NO_TERMINATION_MEAN_LIMIT)));
+            }
+        }
+        return tests.stream().map(t -> t);
+    }
+
+    /**
+     * Without early termination the 1-level differences it causes (about 10% of composite pixels) go, and
+     * only float gradients and table error remain: the mean must drop well below {@link #MEAN_LIMIT}.
+     */
+    static final double NO_TERMINATION_MEAN_LIMIT = 0.02;
+
+    private static DynamicTest test(String label, Volume volume, Scene scene, RenderOptions options) {
+        return DynamicTest.dynamicTest(label, () -> compare(label, volume, scene, options, MEAN_LIMIT));
+    }
+
     private static DynamicNode container(Case c) {
         List<DynamicTest> tests = new ArrayList<>();
         for (Scene s : scenes(c)) {
@@ -127,15 +218,26 @@ class RendererVsReferenceTest {
         return s.mode() == Mode.ISOSURFACE && !s.iso().refine() ? d + " no-refine" : d;
     }
 
+    /** A guard against vacuous comparisons: a case's scenes must show this fraction of pixels unlike the background. */
+    static final double MIN_SHOWN = 0.01;
+
     static void compare(String label, Volume volume, Scene scene) {
-        int[] production = new RaycastRenderer(volume).render(scene, options());
+        ReferenceComparison result = compare(label, volume, scene, options(), MEAN_LIMIT);
+        assertTrue(result.unlikeBackground() >= MIN_SHOWN * result.pixels(), label + " shows too little to compare: "
+                + result.summary());
+    }
+
+    static ReferenceComparison compare(String label, Volume volume, Scene scene, RenderOptions options, double meanLimit) {
+        int[] production = new RaycastRenderer(volume).render(scene, options);
         ReferenceImage reference = ReferenceRenderer.render(volume, scene);
-        ReferenceComparison result = ReferenceComparison.of(label, production, reference);
+        Color3 bg = scene.background();
+        ReferenceComparison result = ReferenceComparison.of(label, production, reference, new double[] {bg.r(), bg.g(), bg.b()});
         synchronized (SUMMARY) {
             SUMMARY.add(result.summary());
         }
         int budget = Math.max(1, (int) Math.floor(AT_2_FRACTION * result.pixels()));
-        result.assertWithin(budget, 0, MEAN_LIMIT);
+        result.assertWithin(budget, 0, meanLimit);
+        return result;
     }
 
     /** The scenes of one case: every mode × filter, shading models all (allShadings) or in rotation. */
@@ -144,18 +246,23 @@ class RendererVsReferenceTest {
         double min = v.min();
         double max = v.max();
         double g = v.gradients().maxMagnitude();
-        double mid = (min + max) / 2;
-        double range = max - min;
+        // Levels from the value distribution for real data (mostly air: the range would show little), from
+        // the value range for the synthetic volumes (a 2×2×2 volume has no useful quantiles).
+        boolean real = c.side > 48;
+        double q50 = real ? quantile(v, 0.5) : min + 0.2 * (max - min);
+        double q75 = Math.max(real ? quantile(v, 0.75) : min + 0.45 * (max - min), q50 + 1);
+        double q90 = Math.max(real ? quantile(v, 0.9) : min + 0.6 * (max - min), q75 + 1);
+        double top = Math.max(max, q90 + 1);
         TransferFunction tf = new TransferFunction(List.of(
-                new ControlPoint(min + 0.2 * range, Color3.BLACK, 0),
-                new ControlPoint(min + 0.45 * range, new Color3(0.9, 0.5, 0.2), 0.15),
-                new ControlPoint(min + 0.7 * range, new Color3(0.3, 0.8, 1.0), 0.5),
-                new ControlPoint(max, Color3.WHITE, 0.9)));
+                new ControlPoint(q50, Color3.BLACK, 0),
+                new ControlPoint(q75, new Color3(0.9, 0.5, 0.2), 0.1),
+                new ControlPoint(q90, new Color3(0.3, 0.8, 1.0), 0.4),
+                new ControlPoint(top, Color3.WHITE, 0.9)));
         Scene.Builder base = Scene.builder(Path.of(c.name)).image(c.side, c.side).view(c.view).background(BACKGROUND)
                 .step(c.step).transferFunction(tf)
-                .iso(new IsoSettings(min + 0.55 * range, new Color3(1, 0.85, 0.6), true))
-                .levoy(new LevoySettings(mid, 1.5, 0.6, new Color3(0.95, 0.9, 0.7)))
-                .kniss(new KnissSettings(mid, range / 4, 0.05 * g, 0.9 * g, 0.5, new Color3(0.6, 0.9, 0.95)));
+                .iso(new IsoSettings(q90, new Color3(1, 0.85, 0.6), true))
+                .levoy(new LevoySettings(q90, 1.5, 0.6, new Color3(0.95, 0.9, 0.7)))
+                .kniss(new KnissSettings(q90, (max - min) / 3, 0.05 * g, c.knissTop * g, 0.5, new Color3(0.6, 0.9, 0.95)));
         if (c.sceneSpacing != null) {
             base.spacing(c.sceneSpacing);
         }
@@ -186,7 +293,7 @@ class RendererVsReferenceTest {
                         }
                         if (mode == Mode.ISOSURFACE && (c.allShadings || filter == Filter.TRILINEAR)) {
                             scenes.add(b.shading(Shading.of(ShadingModel.PHONG))
-                                    .iso(new IsoSettings(min + 0.55 * range, new Color3(1, 0.85, 0.6), false)).build());
+                                    .iso(new IsoSettings(q90, new Color3(1, 0.85, 0.6), false)).build());
                         }
                     }
                 }
@@ -194,6 +301,42 @@ class RendererVsReferenceTest {
         }
         assertTrue(scenes.size() >= 28);
         return scenes;
+    }
+
+    /**
+     * Opacity correction: production at a coarser and coarser step against the reference at a step of
+     * 0.05 voxel must converge (the mean error shrinks with the step), so that changing the step changes
+     * the picture only by the discretisation error. Without the correction the error would not shrink.
+     */
+    @Test
+    void compositeConvergesToTheFineStepReferenceAsTheStepShrinks() {
+        Assumptions.assumeTrue(productionAvailable(), "the production ray caster is not built yet");
+        Case c = syntheticCases().get(0);
+        Scene fine = scenes(c).stream().filter(s -> s.mode() == Mode.COMPOSITE && s.interpolation() == Filter.TRILINEAR
+                && !s.shading().enabled()).findFirst().orElseThrow();
+        ReferenceImage truth = new ReferenceRenderer(ReferenceVoxelField.of(c.volume, Filter.TRILINEAR)).render(fine, 0.05);
+        double previous = Double.POSITIVE_INFINITY;
+        StringBuilder errors = new StringBuilder();
+        for (double step : new double[] {2, 1, 0.5, 0.25}) {
+            int[] production = new RaycastRenderer(c.volume).render(fine.toBuilder().step(step).build(),
+                    options().withEarlyTermination(1));
+            double mean = ReferenceComparison.of("step " + step, production, truth, new double[] {0.1, 0.15, 0.2})
+                    .meanDifference();
+            errors.append(String.format(java.util.Locale.ROOT, " step %.2f: %.3f", step, mean));
+            assertTrue(mean < previous, "the error must shrink with the step:" + errors);
+            previous = mean;
+        }
+        assertTrue(previous < 1, "at step 0.25 the mean error is below one level:" + errors);
+        synchronized (SUMMARY) {
+            SUMMARY.add("composite convergence to the step-0.05 reference, mean levels:" + errors);
+        }
+    }
+
+    /** The value below which a fraction {@code q} of the voxels lie. */
+    private static double quantile(Volume v, double q) {
+        int[] values = v.toIntArray();
+        java.util.Arrays.sort(values);
+        return values[(int) Math.min(values.length - 1, Math.floor(q * values.length))];
     }
 
     @AfterAll

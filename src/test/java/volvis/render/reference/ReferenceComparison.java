@@ -10,10 +10,10 @@ import java.util.Locale;
  * channel difference, and the worst pixels with both values, for a readable failure report.
  */
 public record ReferenceComparison(String label, int width, int height, int[] counts, double meanDifference,
-                                  List<String> worst) {
+                                  int unlikeBackground, List<String> worst) {
 
-    /** Compares {@code argb} with {@code reference} rounded per SCENE.md. */
-    public static ReferenceComparison of(String label, int[] argb, ReferenceImage reference) {
+    /** Compares {@code argb} with {@code reference} rounded per SCENE.md; {@code background} is the scene's, RGB. */
+    public static ReferenceComparison of(String label, int[] argb, ReferenceImage reference, double[] background) {
         int w = reference.width();
         int h = reference.height();
         if (argb.length != w * h) {
@@ -37,6 +37,15 @@ public record ReferenceComparison(String label, int width, int height, int[] cou
             }
         }
         bad.sort((a, b) -> b[1] - a[1]);
+        int distinct = 0;
+        for (int p = 0; p < w * h; p++) {
+            for (int c = 0; c < 3; c++) {
+                if (Math.abs(ReferenceImage.toByte(reference.rgb()[3 * p + c]) - ReferenceImage.toByte(background[c])) > 2) {
+                    distinct++;
+                    break;
+                }
+            }
+        }
         List<String> worst = new ArrayList<>();
         for (int i = 0; i < Math.min(8, bad.size()); i++) {
             int p = bad.get(i)[0];
@@ -46,7 +55,7 @@ public record ReferenceComparison(String label, int width, int height, int[] cou
                     px, py, rgbOf(argb[p]), rgbOf(reference, p), reference.rgb()[3 * p], reference.rgb()[3 * p + 1],
                     reference.rgb()[3 * p + 2]));
         }
-        return new ReferenceComparison(label, w, h, counts, sum / (3.0 * argb.length), List.copyOf(worst));
+        return new ReferenceComparison(label, w, h, counts, sum / (3.0 * argb.length), distinct, List.copyOf(worst));
     }
 
     private static String rgbOf(int argb) {
@@ -56,6 +65,11 @@ public record ReferenceComparison(String label, int width, int height, int[] cou
     private static String rgbOf(ReferenceImage r, int p) {
         return "(" + ReferenceImage.toByte(r.rgb()[3 * p]) + "," + ReferenceImage.toByte(r.rgb()[3 * p + 1]) + ","
                 + ReferenceImage.toByte(r.rgb()[3 * p + 2]) + ")";
+    }
+
+    /** Pixels of the reference more than 2 levels from the background: how much the image shows. */
+    public int unlikeBackground() {
+        return unlikeBackground;
     }
 
     public int pixels() {
@@ -68,8 +82,8 @@ public record ReferenceComparison(String label, int width, int height, int[] cou
     }
 
     public String summary() {
-        return String.format(Locale.ROOT, "%s: %d px, diff 0:%d 1:%d 2:%d >2:%d, mean %.4f", label, pixels(),
-                counts[0], counts[1], counts[2], counts[3], meanDifference);
+        return String.format(Locale.ROOT, "%s: %d px (%d unlike the background), diff 0:%d 1:%d 2:%d >2:%d, mean %.4f",
+                label, pixels(), unlikeBackground, counts[0], counts[1], counts[2], counts[3], meanDifference);
     }
 
     /**

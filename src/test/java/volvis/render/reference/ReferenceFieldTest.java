@@ -99,14 +99,34 @@ class ReferenceFieldTest {
             double s = 1 + random.nextDouble() * 6.99;
             int i = 1 + random.nextInt(8);
             // At a voxel, (1/6)((i-1)² + 4i² + (i+1)²) = i² + 1/3; the linear part is reproduced exactly.
-            assertEquals(i * i + 1.0 / 3 + 4 * w + 7 * s, ReferenceFilters.bspline(v, i, w, s), 1e-9);
+            assertEquals(i * i + 1.0 / 3 + 4 * w + 7 * s, ReferenceFilters.bspline(v, i, w, s, -1e9, 1e9), 1e-9);
         }
         Volume noise = ReferenceVolumes.of("noise", new int[] {6, 6, 6}, UNIT, false,
                 (i, j, k) -> (i * 7919 + j * 104729 + k * 1299709) % 256);
         for (int n = 0; n < 500; n++) {
             double b = ReferenceFilters.bspline(noise, random.nextDouble() * 7 - 0.5, random.nextDouble() * 7 - 0.5,
-                    random.nextDouble() * 7 - 0.5);
+                    random.nextDouble() * 7 - 0.5, -1e9, 1e9);
             assertTrue(b >= 0 && b <= 255, "B-spline stays within the voxel range: " + b);
+        }
+    }
+
+    @Test
+    void aConstantVolumeSamplesToExactlyItsValueWithEveryFilter() {
+        // Exactness matters: f = iso and f = fv (Levoy at |g| = 0) are ties a rounding error would break.
+        Volume v = ReferenceVolumes.of("constant", new int[] {5, 4, 6}, new double[] {1, 0.7, 1.3}, false, (i, j, k) -> 77);
+        Random random = new Random(12);
+        double[] g = new double[3];
+        for (Filter filter : Filter.values()) {
+            ReferenceVoxelField field = ReferenceVoxelField.of(v, filter);
+            for (int n = 0; n < 200; n++) {
+                double x = random.nextDouble() * 4;
+                double y = random.nextDouble() * 2.1;
+                double z = random.nextDouble() * 6.5;
+                assertEquals(77, field.value(x, y, z), 0, filter.key());
+                field.gradient(x, y, z, g);
+                assertArrayEquals(new double[] {0, 0, 0}, g, 0);
+            }
+            assertEquals(0, field.maxGradientMagnitude(), 0);
         }
     }
 

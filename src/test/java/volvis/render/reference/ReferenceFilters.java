@@ -16,22 +16,29 @@ public final class ReferenceFilters {
         return voxel(v, (int) Math.floor(u + 0.5), (int) Math.floor(w + 0.5), (int) Math.floor(s + 0.5));
     }
 
+    /**
+     * Trilinear interpolation as nested linear interpolations a + t·(b - a): exact where neighbouring
+     * voxels are equal, so a constant volume samples to exactly its value (a sum of eight weighted
+     * voxels would give 76.99999999999999 for 77 and break ties such as f = fv or f = iso).
+     */
     public static double trilinear(Volume v, double u, double w, double s) {
-        int i0 = (int) Math.floor(u);
-        int j0 = (int) Math.floor(w);
-        int k0 = (int) Math.floor(s);
-        double[] wx = {1 - (u - i0), u - i0};
-        double[] wy = {1 - (w - j0), w - j0};
-        double[] wz = {1 - (s - k0), s - k0};
-        double sum = 0;
+        int i = (int) Math.floor(u);
+        int j = (int) Math.floor(w);
+        int k = (int) Math.floor(s);
+        double fx = u - i;
+        double fy = w - j;
+        double fz = s - k;
+        double[] plane = new double[2];
         for (int c = 0; c < 2; c++) {
-            for (int b = 0; b < 2; b++) {
-                for (int a = 0; a < 2; a++) {
-                    sum += wx[a] * wy[b] * wz[c] * voxel(v, i0 + a, j0 + b, k0 + c);
-                }
-            }
+            double front = lerp(voxel(v, i, j, k + c), voxel(v, i + 1, j, k + c), fx);
+            double back = lerp(voxel(v, i, j + 1, k + c), voxel(v, i + 1, j + 1, k + c), fx);
+            plane[c] = lerp(front, back, fy);
         }
-        return sum;
+        return lerp(plane[0], plane[1], fz);
+    }
+
+    static double lerp(double a, double b, double t) {
+        return a + t * (b - a);
     }
 
     /** Keys' cubic convolution kernel with a = -0.5 (Catmull-Rom). */
@@ -65,9 +72,13 @@ public final class ReferenceFilters {
         return Math.max(min, Math.min(max, r));
     }
 
-    /** The cubic B-spline applied to the voxel values directly (approximating, not interpolating). */
-    public static double bspline(Volume v, double u, double w, double s) {
-        return cubic(v, u, w, s, true);
+    /**
+     * The cubic B-spline applied to the voxel values directly (approximating, not interpolating). Its
+     * weights are non-negative and sum to one, so the result lies in [min, max]; clamping to that range
+     * removes only rounding (a constant volume then samples to exactly its value).
+     */
+    public static double bspline(Volume v, double u, double w, double s, double min, double max) {
+        return Math.max(min, Math.min(max, cubic(v, u, w, s, true)));
     }
 
     private static double cubic(Volume v, double u, double w, double s, boolean bspline) {

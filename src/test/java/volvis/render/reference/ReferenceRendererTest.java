@@ -462,6 +462,34 @@ class ReferenceRendererTest {
     }
 
     @Test
+    void aConstantVolumeIsAHitAtEntryForIsoEqualToItsValueAndFullyOpaqueForLevoyAtFv() {
+        Volume v = ReferenceVolumes.of("constant", new int[] {6, 6, 6}, new double[] {1, 1, 1}, false, (i, j, k) -> 77);
+        Scene.Builder b = scene(Mode.ISOSURFACE, 12, 12, new View(30, 20, 0, 1, 0, 0)).background(GREY_BG)
+                .shading(Shading.of(ShadingModel.PHONG));
+        ReferenceRenderer r = new ReferenceRenderer(ReferenceVoxelField.of(v, Filter.TRILINEAR));
+        Scene iso = b.iso(new IsoSettings(77.0, new Color3(0.9, 0.4, 0.1), true)).build();
+        Scene levoy = b.mode(Mode.LEVOY).levoy(new LevoySettings(77, 1, 0.4, Color3.WHITE)).build();
+        ReferenceImage isoImage = r.render(iso);
+        ReferenceImage levoyImage = r.render(levoy);
+        ReferenceCamera camera = r.camera(iso);
+        int hits = 0;
+        for (int py = 0; py < 12; py++) {
+            for (int px = 0; px < 12; px++) {
+                ReferenceRenderer.Ray ray = r.ray(camera, px, py, 1);
+                if (ray == null) {
+                    assertPixel(new double[] {0.3, 0.3, 0.3}, isoImage, px, py, 0, "miss");
+                    continue;
+                }
+                hits++;
+                assertPixel(new double[] {0.9, 0.4, 0.1}, isoImage, px, py, 0, "iso = value, unshaded (|g| = 0)");
+                double a = 1 - Math.pow(0.6, ray.count()); // α = av at every sample: |g| = 0 and f = fv
+                assertPixel(new double[] {a + (1 - a) * 0.3, a + (1 - a) * 0.3, a + (1 - a) * 0.3}, levoyImage, px, py, 1e-12, "levoy");
+            }
+        }
+        assertTrue(hits > 20);
+    }
+
+    @Test
     void raysLyingInAFaceOrOnAnEdgeHitAndRaysJustOutsideMiss() {
         // f = 10k + 3i + j on 5×5×5 (max 56); one pixel whose ray is P = c + U·pan, exactly on a face for pan 2.
         Volume v = ReferenceVolumes.of("faces", new int[] {5, 5, 5}, new double[] {1, 1, 1}, false, (i, j, k) -> 10 * k + 3 * i + j);

@@ -82,7 +82,7 @@ public final class ReferenceVoxelField implements ReferenceField {
             case NEAREST -> ReferenceFilters.nearest(volume, u, w, s);
             case TRILINEAR -> ReferenceFilters.trilinear(volume, u, w, s);
             case TRICUBIC -> ReferenceFilters.catmullRom(volume, u, w, s, min, max);
-            case BSPLINE -> ReferenceFilters.bspline(volume, u, w, s);
+            case BSPLINE -> ReferenceFilters.bspline(volume, u, w, s, min, max);
         };
     }
 
