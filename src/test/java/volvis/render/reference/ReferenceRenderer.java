@@ -40,6 +40,14 @@ public final class ReferenceRenderer {
         return render(scene, defaultStep(scene));
     }
 
+    /** Renders with {@code fineness} samples where the scene takes one (step / fineness, opacity corrected). */
+    public ReferenceImage renderFiner(Scene scene, int fineness) {
+        if (fineness < 1) {
+            throw new IllegalArgumentException("fineness must be >= 1, got " + fineness);
+        }
+        return render(scene, defaultStep(scene) / fineness);
+    }
+
     /** Renders with samples every {@code step} instead of the scene's step (opacity corrected for it). */
     public ReferenceImage render(Scene scene, double step) {
         if (!(step > 0)) {
