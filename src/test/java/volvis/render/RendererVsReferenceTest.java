@@ -36,11 +36,12 @@ import volvis.volume.Volume;
  * incrementally (~1e-13), and early ray termination at A ≥ 1 - 1/512 (what is left is at most
  * 1/512 = 0.5 level, SCENE.md). Together these stay below one level of the unrounded value, and two
  * values less than one level apart round to at most one level apart.</li>
- * <li>A budget of {@link #AT_2_FRACTION} of the pixels (at least one) may differ by 2: where the
- * allowances above add up with a rounding boundary on both sides (a table error of 0.25 level on a
- * nearly opaque sample plus 0.5 level of early termination plus the two roundings), and where
- * bisection keeps a different end of an interval of 1e-4·step on a steep, highly shininess-weighted
- * highlight.</li>
+ * <li>A budget of {@link #AT_2_FRACTION} of the pixels (at least one) may differ by 2: the table
+ * error is per lookup, so on a long ray of nearly transparent samples it can add up beyond a quarter
+ * level, and together with the half level of early termination reach one level of the unrounded value,
+ * which rounding can turn into two. (Measured against the renderer of feat/render at d56e87b: no pixel
+ * at 2 in any scene; about 10% of composite pixels at 1, all from early termination, none without it.)
+ * The bisection end is not a reason: SCENE.md fixes it (the end whose value is ≥ iso).</li>
  * <li>No pixel may differ by more than 2: the sample positions are the same, so a larger difference
  * means a different sample, classification or shading, i.e. a bug on one side.</li>
  * <li>Mean channel difference below 0.1 level: a systematic bias (a wrong correction exponent, a
