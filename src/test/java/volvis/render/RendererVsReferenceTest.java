@@ -40,14 +40,15 @@ import volvis.volume.Volume;
  * error is per lookup, so on a long ray of nearly transparent samples it can add up beyond a quarter
  * level, and together with the half level of early termination reach one level of the unrounded value,
  * which rounding can turn into two. (Measured against the renderer of feat/render at d56e87b: no pixel
- * at 2 in any scene; about 10% of composite pixels at 1, all from early termination, none without it.)
+ * at 2 in any scene; about 10% of composite pixels at 1, almost all from early termination: without
+ * it at most 1% of pixels, nearest filter only.)
  * The bisection end is not a reason: SCENE.md fixes it (the end whose value is ≥ iso).</li>
  * <li>No pixel may differ by more than 2: the sample positions are the same, so a larger difference
  * means a different sample, classification or shading, i.e. a bug on one side.</li>
  * <li>Mean channel difference below 0.1 level: a systematic bias (a wrong correction exponent, a
  * half-pixel shift) moves the mean long before single pixels leave the 1-level band.</li>
  * </ul>
- * Runs only once the production renderer is built (on main it is still a stub: the test is skipped).
+ * Skipped while the production renderer is a stub (it throws UnsupportedOperationException).
  */
 class RendererVsReferenceTest {
     static final double AT_2_FRACTION = 0.002;
