@@ -134,6 +134,20 @@ class ApplicationTest {
         Volume v = read.applySpacing(VolumeIO.read(read.volume()));
         int[] fromFile = new RaycastRenderer(v).render(read, RenderOptions.full());
         assertArrayEquals(seen, fromFile, "the saved scene renders the picture in the view");
+
+        // The same file through the command line, as a user would: `volvis render view.json -o view.png`.
+        Path png = dir.resolve("view.png");
+        java.io.ByteArrayOutputStream err = new java.io.ByteArrayOutputStream();
+        int status = volvis.cli.Main.run(new String[] {"render", file.toString(), "-o", png.toString()},
+                new java.io.PrintStream(new java.io.ByteArrayOutputStream()), new java.io.PrintStream(err));
+        assertEquals(0, status, "volvis render: " + err);
+        java.awt.image.BufferedImage image = javax.imageio.ImageIO.read(png.toFile());
+        assertEquals(f.width(), image.getWidth());
+        assertEquals(f.height(), image.getHeight());
+        int[] rendered = image.getRGB(0, 0, image.getWidth(), image.getHeight(), null, 0, image.getWidth());
+        for (int i = 0; i < seen.length; i++) {
+            assertEquals(seen[i] & 0xFFFFFF, rendered[i] & 0xFFFFFF, "pixel " + i + " of the CLI's PNG");
+        }
     }
 
     @Test
