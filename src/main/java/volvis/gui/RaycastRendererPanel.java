@@ -2,12 +2,9 @@ package volvis.gui;
 
 import java.awt.BorderLayout;
 import java.awt.Dimension;
-import java.awt.FlowLayout;
 import java.awt.event.ComponentAdapter;
 import java.awt.event.ComponentEvent;
 import java.util.concurrent.CompletableFuture;
-import javax.swing.JButton;
-import javax.swing.JCheckBox;
 import javax.swing.JPanel;
 import javax.swing.SwingUtilities;
 import volvis.gui.gl.GLImageView;
@@ -25,7 +22,7 @@ public final class RaycastRendererPanel extends JPanel {
     private final ViewerState state;
     private final GLImageView view = new GLImageView();
     private final TrackballInteractor interactor;
-    private final JCheckBox showBox = new JCheckBox("Bounding box", true);
+    private boolean showBox = true; // toggled from the View menu
     private Frame shown;
 
     public RaycastRendererPanel(ViewerState state) {
@@ -44,26 +41,8 @@ public final class RaycastRendererPanel extends JPanel {
             }
         });
         add(view, BorderLayout.CENTER);
-        add(presetBar(), BorderLayout.SOUTH);
-        showBox.addActionListener(e -> updateOverlay());
     }
 
-    private JPanel presetBar() {
-        JPanel bar = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 2));
-        for (TrackballInteractor.Preset p : TrackballInteractor.Preset.values()) {
-            String name = p.name().charAt(0) + p.name().substring(1).toLowerCase();
-            JButton b = new JButton(name);
-            b.setMargin(new java.awt.Insets(1, 4, 1, 4));
-            b.addActionListener(e -> interactor.applyPreset(p));
-            bar.add(b);
-        }
-        JButton reset = new JButton("Reset");
-        reset.setMargin(new java.awt.Insets(1, 4, 1, 4));
-        reset.addActionListener(e -> interactor.reset());
-        bar.add(reset);
-        bar.add(showBox);
-        return bar;
-    }
 
     public TrackballInteractor interactor() {
         return interactor;
@@ -95,7 +74,7 @@ public final class RaycastRendererPanel extends JPanel {
     }
 
     public void setShowBoundingBox(boolean show) {
-        showBox.setSelected(show);
+        showBox = show;
         updateOverlay();
     }
 
@@ -117,7 +96,7 @@ public final class RaycastRendererPanel extends JPanel {
     }
 
     private void updateOverlay() {
-        if (shown == null || !state.hasVolume() || !showBox.isSelected()) {
+        if (shown == null || !state.hasVolume() || !showBox) {
             view.setLines(new float[0]);
             return;
         }

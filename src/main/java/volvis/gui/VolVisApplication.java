@@ -67,7 +67,13 @@ public final class VolVisApplication {
         });
         menus = new AppMenus(this);
         state.addListener(this::requestFrame);
-        JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, renderPanel, tabs);
+        // The tabs scroll rather than stretch the window, so the view can keep a scene's image size.
+        javax.swing.JScrollPane tabScroll = new javax.swing.JScrollPane(tabs,
+                javax.swing.ScrollPaneConstants.VERTICAL_SCROLLBAR_AS_NEEDED,
+                javax.swing.ScrollPaneConstants.HORIZONTAL_SCROLLBAR_NEVER);
+        tabScroll.setBorder(null);
+        tabScroll.setPreferredSize(new Dimension(tabs.getPreferredSize().width + 16, 64));
+        JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, renderPanel, tabScroll);
         split.setResizeWeight(1);
         JPanel bottom = new JPanel(new BorderLayout(6, 0));
         progress.setPreferredSize(new Dimension(160, 14));

@@ -151,6 +151,20 @@ class ApplicationTest {
     }
 
     @Test
+    void openedSceneKeepsItsImageSize(@TempDir Path dir) throws Exception {
+        Path file = dir.resolve("wide.json");
+        Files.writeString(file, "{\"volume\": \"" + DATASET.toAbsolutePath().toString().replace("\\", "/")
+                + "\", \"image\": [300, 140], \"mode\": \"mip\", \"view\": {\"azimuth\": 40}}");
+        CompletableFuture<VolumeLoader.Loaded> load = onEdt(() -> app.openScene(file));
+        load.get(GuiTestSupport.TIMEOUT_MS, TimeUnit.MILLISECONDS);
+        Scene shown = onEdt(() -> app.state().scene());
+        assertEquals(300, shown.width(), "the scene's image width survives opening");
+        assertEquals(140, shown.height(), "the scene's image height survives opening");
+        assertEquals(40, shown.view().azimuth());
+        assertViewIsHeadlessRender("opened scene");
+    }
+
+    @Test
     void corruptFileShowsTheReaderMessageAndKeepsTheVolume(@TempDir Path dir) throws Exception {
         Frame before = awaitCurrentFrame(app);
         Volume loaded = onEdt(() -> app.state().volume());
