@@ -19,7 +19,7 @@ public final class ScreenshotTool {
     public static void main(String[] args) throws Exception {
         VolVisApplication app = GuiTestSupport.onEdt(() -> {
             VolVisApplication a = new VolVisApplication(FrameRenderer.raycaster());
-            a.renderPanel().setViewSize(560, 560);
+            a.renderPanel().setViewSize(600, 660);
             a.frame().pack();
             a.frame().setLocation(0, 0);
             a.frame().setVisible(true);
@@ -28,7 +28,7 @@ public final class ScreenshotTool {
         GuiTestSupport.onEdt(() -> app.openVolume(Path.of(args[0]))).get(60, TimeUnit.SECONDS);
         GuiTestSupport.runOnEdt(() -> {
             app.raycasterPanel().selectMode(Mode.COMPOSITE);
-            app.state().update(app.state().scene().toBuilder().view(new View(35, 20, 0, 1, 0, 0))
+            app.state().update(app.state().scene().toBuilder().view(new View(20, 70, 0, 1, 0, 0))
                     .shading(Shading.of(ShadingModel.PHONG)).build(), false);
             app.tabs().setSelectedIndex(2);
         });
