@@ -14,13 +14,17 @@ import volvis.volume.Volume;
  * filter). Compared per pixel with the analytic normal of the truth.
  *
  * <p>Only pixels where both hit at depths within {@code layerTolerance} count for the angles; the
- * others (the voxel surface hits a different layer, or only one side hits) are counted apart.
+ * others (the voxel surface hits a different layer, or only one side hits) are counted apart, and so
+ * are rays whose truth hit is their entry point (the box face cuts the solid there, so the pixel
+ * shows a cut face, not the iso surface, and the grid's gradient there is a one-sided difference). The
+ * probe also shades its own hits, so that its image can be compared with the renderer's frame: a
+ * near-zero difference shows that the probe's normals are the ones the renderer used.
  */
 public final class IsoNormalProbe {
 
     /** Angles in degrees between renderer and analytic normals, and the pixels left out. */
     public record NormalError(double meanDegrees, double p95Degrees, double maxDegrees, int compared,
-                              int layerMismatches) {
+                              int layerMismatches, int cutFacePixels, TruthImage probeImage) {
     }
 
     private IsoNormalProbe() {
@@ -42,30 +46,36 @@ public final class IsoNormalProbe {
         double[] g = new double[3];
         double[] n = new double[3];
         double[] angles = new double[scene.width() * scene.height()];
+        double[] isoColor = {scene.iso().color().r(), scene.iso().color().g(), scene.iso().color().b()};
+        double[] bg = {scene.background().r(), scene.background().g(), scene.background().b()};
+        double[] shaded = new double[3];
+        TruthImage probe = new TruthImage(scene.width(), scene.height(), new double[3 * angles.length], null, null);
         int compared = 0;
         int mismatches = 0;
+        int cutFaces = 0;
         for (int py = 0; py < scene.height(); py++) {
             for (int px = 0; px < scene.width(); px++) {
                 int p = py * scene.width() + px;
                 double[] t = camera.ray(px, py, origin);
                 double hit = t == null ? Double.NaN : firstHit(sampler, grid, camera, origin, t, step, iso, refine, point);
                 double truthHit = truth.hitDepth()[p];
+                System.arraycopy(bg, 0, probe.rgb(), 3 * p, 3);
+                if (!Double.isNaN(hit)) {
+                    gradientAt(grid, gradients, filter, camera, origin, hit, point, g);
+                    ShadingMath.shade(scene.shading(), isoColor, g, w, shaded);
+                    System.arraycopy(shaded, 0, probe.rgb(), 3 * p, 3);
+                }
                 if (Double.isNaN(hit) && Double.isNaN(truthHit)) {
+                    continue;
+                }
+                if (!Double.isNaN(truthHit) && truthHit == t[0]) {
+                    cutFaces++; // the box face cuts the solid: no iso surface here, and the border gradient is one-sided
                     continue;
                 }
                 if (Double.isNaN(hit) || Double.isNaN(truthHit) || Math.abs(hit - truthHit) > layerTolerance
                         || Double.isNaN(truth.normals()[3 * p])) {
                     mismatches++;
                     continue;
-                }
-                camera.pointAt(origin, hit, point);
-                double vx = point[0] / grid.spacing(0);
-                double vy = point[1] / grid.spacing(1);
-                double vz = point[2] / grid.spacing(2);
-                if (filter == Filter.NEAREST) {
-                    gradients.nearest(vx, vy, vz, g);
-                } else {
-                    gradients.interpolate(vx, vy, vz, g);
                 }
                 if (!ShadingMath.facingNormal(g, w, n)) {
                     mismatches++;
@@ -77,13 +87,26 @@ public final class IsoNormalProbe {
             }
         }
         if (compared == 0) {
-            return new NormalError(Double.NaN, Double.NaN, Double.NaN, 0, mismatches);
+            return new NormalError(Double.NaN, Double.NaN, Double.NaN, 0, mismatches, cutFaces, probe);
         }
         double[] a = Arrays.copyOf(angles, compared);
         Arrays.sort(a);
         double mean = Arrays.stream(a).average().orElse(Double.NaN);
         return new NormalError(mean, a[(int) Math.min(compared - 1, Math.floor(0.95 * compared))], a[compared - 1],
-                compared, mismatches);
+                compared, mismatches, cutFaces, probe);
+    }
+
+    private static void gradientAt(Volume grid, GradientVolume gradients, Filter filter, OrthoCamera camera,
+                                   double[] origin, double t, double[] point, double[] g) {
+        camera.pointAt(origin, t, point);
+        double vx = point[0] / grid.spacing(0);
+        double vy = point[1] / grid.spacing(1);
+        double vz = point[2] / grid.spacing(2);
+        if (filter == Filter.NEAREST) {
+            gradients.nearest(vx, vy, vz, g);
+        } else {
+            gradients.interpolate(vx, vy, vz, g);
+        }
     }
 
     private static double firstHit(Sampler sampler, Volume grid, OrthoCamera camera, double[] origin, double[] t,
