@@ -17,18 +17,31 @@ import volvis.bench.SpeedVsError;
  * speed-against-error matrix and writes DIR/speed-vs-error.csv, DIR/speed-vs-error.md and the plots
  * (default DIR docs/bench). References are cached under target/bench-cache unless --cache says otherwise.
  */
-public final class BenchCommand {
+public final class BenchCommand implements Command {
     static final String USAGE = "usage: volvis bench [--quick] [--out DIR] [--threads T] [--cache DIR] [--data DIR]";
 
-    private BenchCommand() {
+    @Override
+    public String name() {
+        return "bench";
+    }
+
+    @Override
+    public String usage() {
+        return USAGE.substring("usage: volvis ".length());
+    }
+
+    @Override
+    public int run(List<String> args, PrintStream out, PrintStream err) {
+        return run(args.toArray(new String[0]), out, err);
     }
 
     /** Runs the bench; returns 0 on success, 2 on bad arguments, 1 when the bench fails. */
     public static int run(String[] args, PrintStream out, PrintStream err) {
         boolean quick = false;
-        Path dir = Path.of("docs", "bench");
-        Path cache = Path.of("target", "bench-cache");
-        Path data = Path.of("..", "shared", "datasets", "real");
+        Path home = AppLauncher.home();
+        Path dir = home.resolve(Path.of("docs", "bench"));
+        Path cache = home.resolve(Path.of("target", "bench-cache"));
+        Path data = home.resolve(Path.of("..", "shared", "datasets", "real"));
         int threads = Runtime.getRuntime().availableProcessors();
         try {
             for (int i = 0; i < args.length; i++) {

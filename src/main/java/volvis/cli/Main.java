@@ -27,7 +27,7 @@ public final class Main {
     private static final Map<String, Command> COMMANDS = new LinkedHashMap<>();
 
     static {
-        for (Command c : List.of(new InfoCommand(), new GenerateCommand(), new RenderCommand())) {
+        for (Command c : List.of(new InfoCommand(), new GenerateCommand(), new RenderCommand(), new BenchCommand())) {
             COMMANDS.put(c.name(), c);
         }
     }
