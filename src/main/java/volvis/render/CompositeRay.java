@@ -1,10 +1,9 @@
 package volvis.render;
 
-import volvis.volume.Sampler;
 
 /** {@code composite}: the 1-D transfer function (with the step's opacity correction), shaded where shading is on. */
 final class CompositeRay extends CompositingRay {
-    private final Sampler sampler;
+    private final VoxelSampler sampler;
     private final TransferTable table;
     private final Frame frame;
     private final boolean shading;

@@ -12,6 +12,8 @@ abstract sealed class CompositingRay implements RayFunction permits CompositeRay
     private final double bgB;
     private final double earlyTermination;
     private final boolean backToFront;
+    /** Bricks whose samples all have opacity 0, or null: no skipping. */
+    private final EmptySpace space;
     /** Scratch for one sample: r, g, b and corrected opacity. */
     private final double[] sample = new double[4];
 
@@ -21,6 +23,7 @@ abstract sealed class CompositingRay implements RayFunction permits CompositeRay
         this.bgB = frame.backgroundB;
         this.earlyTermination = frame.options.earlyTermination();
         this.backToFront = frame.options.compositingOrder() == CompositingOrder.BACK_TO_FRONT;
+        this.space = frame.emptySpace;
     }
 
     /**
@@ -53,15 +56,29 @@ abstract sealed class CompositingRay implements RayFunction permits CompositeRay
         double g = 0;
         double b = 0;
         double opacity = 0;
-        for (int k = 0; k < count; k++) {
-            if (classify(x0 + k * dx, y0 + k * dy, z0 + k * dz, s)) {
-                double weight = (1 - opacity) * s[3];
-                r += weight * s[0];
-                g += weight * s[1];
-                b += weight * s[2];
-                opacity += weight;
-                if (opacity >= earlyTermination) {
-                    break;
+        int k = 0;
+        while (k < count) {
+            int end = count;
+            if (space != null) {
+                // the run of samples in the current brick: skipped whole where its opacity is 0 throughout
+                long span = space.span(x0 + k * dx, y0 + k * dy, z0 + k * dz, dx, dy, dz);
+                end = (int) Math.min(count, (long) k + EmptySpace.run(span));
+                if (!space.visible(EmptySpace.brick(span))) {
+                    k = end;
+                    continue;
+                }
+            }
+            for (; k < end; k++) {
+                if (classify(x0 + k * dx, y0 + k * dy, z0 + k * dz, s)) {
+                    double weight = (1 - opacity) * s[3];
+                    r += weight * s[0];
+                    g += weight * s[1];
+                    b += weight * s[2];
+                    opacity += weight;
+                    if (opacity >= earlyTermination) {
+                        k = count;
+                        break;
+                    }
                 }
             }
         }

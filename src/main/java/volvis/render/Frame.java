@@ -2,7 +2,7 @@ package volvis.render;
 
 import volvis.volume.Filter;
 import volvis.volume.GradientVolume;
-import volvis.volume.Sampler;
+import volvis.volume.OnTheFlyGradients;
 import volvis.volume.Volume;
 
 /**
@@ -19,9 +19,16 @@ final class Frame {
     final RenderOptions options;
     final Volume volume;
     final Camera camera;
-    final Sampler sampler;
-    /** The gradients, or null when the scene does not need them (never touched for MIP). */
+    /** The scene's filter behind one final class (monomorphic per-sample calls). */
+    final VoxelSampler sampler;
+    /** The stored gradients, or null when the scene does not need them or they are computed per sample. */
     final GradientVolume gradients;
+    /** The gradients computed per sample from the voxels, or null (not needed, or stored). */
+    final OnTheFlyGradients computedGradients;
+    /** G, the largest gradient length over the voxels, where the scene needs gradients; else 0. */
+    final double largestGradient;
+    /** Empty-space skipping for this frame's mode and classification, or null (none). */
+    final EmptySpace emptySpace;
     final boolean nearestGradients;
     final Shader shader;
     /** Effective physical step: the scene's step times the options' multiplier. */
@@ -38,18 +45,34 @@ final class Frame {
     /** For composite: the scene's transfer function with the opacity correction; else null. */
     final TransferTable transferTable;
 
+    /** A frame without empty-space skipping, with the volume's stored gradients where the scene needs them. */
     Frame(Scene scene, RenderOptions options, Volume volume, TransferTable transferTable) {
+        this(scene, options, volume, transferTable, needsGradients(scene) ? volume.gradients() : null,
+                needsGradients(scene) ? volume.gradients().maxMagnitude() : 0, null);
+    }
+
+    /**
+     * @param gradientSource where the scene needs gradients: a {@link GradientVolume} (stored) or an
+     *                       {@link OnTheFlyGradients}; else null
+     */
+    Frame(Scene scene, RenderOptions options, Volume volume, TransferTable transferTable, Object gradientSource,
+          double largestGradient, EmptySpace emptySpace) {
         this.scene = scene;
         this.options = options;
         this.volume = volume;
         this.camera = Camera.of(scene, volume);
-        this.sampler = Sampler.of(scene.interpolation(), volume);
+        this.sampler = new VoxelSampler(scene.interpolation(), volume);
+        this.emptySpace = emptySpace;
+        this.largestGradient = largestGradient;
         Mode mode = scene.mode();
         boolean shades = (mode == Mode.COMPOSITE || mode == Mode.ISOSURFACE || mode == Mode.LEVOY || mode == Mode.KNISS)
                 && scene.shading().enabled();
         this.shader = shades ? Shader.of(scene.shading()) : new Shader.None();
-        boolean needsGradients = shades || mode == Mode.LEVOY || mode == Mode.KNISS;
-        this.gradients = needsGradients ? volume.gradients() : null;
+        this.gradients = gradientSource instanceof GradientVolume g ? g : null;
+        this.computedGradients = gradientSource instanceof OnTheFlyGradients g ? g : null;
+        if (needsGradients(scene) && gradients == null && computedGradients == null) {
+            throw new IllegalArgumentException("mode " + mode + " needs gradients");
+        }
         this.nearestGradients = scene.interpolation() == Filter.NEAREST;
         this.step = scene.effectiveStep(volume) * options.stepMultiplier();
         this.opacityExponent = step / smallestSpacing(volume);
@@ -64,13 +87,27 @@ final class Frame {
         this.transferTable = transferTable;
     }
 
+    /** Whether a scene reads gradients: shading in a mode that shades, levoy and kniss (never MIP). */
+    static boolean needsGradients(Scene scene) {
+        Mode mode = scene.mode();
+        boolean shades = (mode == Mode.COMPOSITE || mode == Mode.ISOSURFACE || mode == Mode.LEVOY || mode == Mode.KNISS)
+                && scene.shading().enabled();
+        return shades || mode == Mode.LEVOY || mode == Mode.KNISS;
+    }
+
     static double smallestSpacing(Volume v) {
         return Math.min(v.spacing(0), Math.min(v.spacing(1), v.spacing(2)));
     }
 
     /** Writes the gradient at a voxel position to g[0..2] (trilinear, or nearest for the nearest filter); returns |g|. */
     double gradient(double x, double y, double z, double[] g) {
-        if (nearestGradients) {
+        if (computedGradients != null) {
+            if (nearestGradients) {
+                computedGradients.nearest(x, y, z, g);
+            } else {
+                computedGradients.interpolate(x, y, z, g);
+            }
+        } else if (nearestGradients) {
             gradients.nearest(x, y, z, g);
         } else {
             gradients.interpolate(x, y, z, g);

@@ -1,6 +1,5 @@
 package volvis.render;
 
-import volvis.volume.Sampler;
 
 /**
  * {@code isosurface}: the first sample whose value is ≥ the iso value. The first sample of the ray is
@@ -13,11 +12,13 @@ final class IsosurfaceRay implements RayFunction {
     static final double REFINE_TOLERANCE = 1e-4;
     static final int MAX_HALVINGS = 30;
 
-    private final Sampler sampler;
+    private final VoxelSampler sampler;
     private final Frame frame;
     private final double iso;
     private final boolean refine;
     private final Color3 color;
+    /** Bricks that cannot hold a sample ≥ iso, or null: no skipping. */
+    private final EmptySpace space;
     private final double[] gradient = new double[3];
 
     IsosurfaceRay(Frame frame) {
@@ -26,6 +27,7 @@ final class IsosurfaceRay implements RayFunction {
         this.iso = frame.scene.effectiveIsoValue(frame.volume);
         this.refine = frame.scene.iso().refine();
         this.color = frame.scene.iso().color();
+        this.space = frame.emptySpace;
     }
 
     @Override
@@ -45,7 +47,17 @@ final class IsosurfaceRay implements RayFunction {
 
     /** The hit as a (fractional) sample index along the ray, or NaN when no sample reaches the iso value. */
     double hit(double x0, double y0, double z0, double dx, double dy, double dz, int count) {
+        int end = 0;
         for (int k = 0; k < count; k++) {
+            if (k == end && space != null) {
+                // a skipped sample is below iso: bisection after a skip still starts at the sample before the hit
+                long span = space.span(x0 + k * dx, y0 + k * dy, z0 + k * dz, dx, dy, dz);
+                end = (int) Math.min(count, (long) k + EmptySpace.run(span));
+                if (!space.visible(EmptySpace.brick(span))) {
+                    k = end - 1;
+                    continue;
+                }
+            }
             if (sampler.sample(x0 + k * dx, y0 + k * dy, z0 + k * dz) >= iso) {
                 if (k == 0 || !refine) {
                     return k;

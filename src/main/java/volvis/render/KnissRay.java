@@ -1,6 +1,5 @@
 package volvis.render;
 
-import volvis.volume.Sampler;
 
 /**
  * {@code kniss}: the triangle widget over (value, |g|) with its apex at (b, 0) and half-width r at
@@ -9,10 +8,11 @@ import volvis.volume.Sampler;
  * correction in one colour, shaded where shading is on.
  */
 final class KnissRay extends CompositingRay {
-    private final Sampler sampler;
+    private final VoxelSampler sampler;
     private final Frame frame;
     private final KnissSettings settings;
     private final double largestGradient;
+    private final double reach;
     private final double[] gradient = new double[3];
 
     KnissRay(Frame frame) {
@@ -20,7 +20,13 @@ final class KnissRay extends CompositingRay {
         this.frame = frame;
         this.sampler = frame.sampler;
         this.settings = frame.scene.kniss();
-        this.largestGradient = frame.gradients.maxMagnitude();
+        this.largestGradient = frame.largestGradient;
+        this.reach = reach(settings);
+    }
+
+    /** The largest |f − b| with a non-zero opacity: w = r·|g|/G ≤ r, widened by a rounding margin. */
+    static double reach(KnissSettings s) {
+        return s.radius() * (1 + 1e-6) + 1e-9;
     }
 
     /** The widget's opacity for value f and gradient length |g| (uncorrected); 0 when G is 0. */
@@ -36,6 +42,9 @@ final class KnissRay extends CompositingRay {
     @Override
     boolean classify(double x, double y, double z, double[] rgba) {
         double f = sampler.sample(x, y, z);
+        if (!(Math.abs(f - settings.value()) <= reach)) {
+            return false; // no gradient needed
+        }
         double magnitude = frame.gradient(x, y, z, gradient);
         double alpha = TransferTable.correctOpacity(knissOpacity(f, magnitude, settings, largestGradient),
                 frame.opacityExponent);

@@ -1,6 +1,5 @@
 package volvis.render;
 
-import volvis.volume.Sampler;
 
 /**
  * {@code levoy}: Levoy's isovalue contour, α = av·(1 − |fv − f| / (r·|g|)) where r·|g| > 0 and
@@ -8,7 +7,7 @@ import volvis.volume.Sampler;
  * keeps 0/0 out). Composited with the step's opacity correction in one colour, shaded where shading is on.
  */
 final class LevoyRay extends CompositingRay {
-    private final Sampler sampler;
+    private final VoxelSampler sampler;
     private final Frame frame;
     private final double value;
     private final double radius;
@@ -16,6 +15,8 @@ final class LevoyRay extends CompositingRay {
     private final double red;
     private final double green;
     private final double blue;
+    /** |fv − f| beyond r·G (G the largest |g|, widened for rounding) has opacity 0 whatever the gradient. */
+    private final double reach;
     private final double[] gradient = new double[3];
 
     LevoyRay(Frame frame) {
@@ -29,6 +30,12 @@ final class LevoyRay extends CompositingRay {
         this.red = s.color().r();
         this.green = s.color().g();
         this.blue = s.color().b();
+        this.reach = reach(s, frame.largestGradient);
+    }
+
+    /** The largest |fv − f| with a non-zero opacity: r·G, widened by a rounding margin. */
+    static double reach(LevoySettings s, double largestGradient) {
+        return s.radius() * largestGradient * (1 + 1e-6) + 1e-9;
     }
 
     /** Levoy's opacity for value f and gradient length |g| (uncorrected). */
@@ -44,6 +51,9 @@ final class LevoyRay extends CompositingRay {
     @Override
     boolean classify(double x, double y, double z, double[] rgba) {
         double f = sampler.sample(x, y, z);
+        if (!(Math.abs(value - f) <= reach)) {
+            return false; // no gradient needed: |g| ≤ G everywhere
+        }
         double magnitude = frame.gradient(x, y, z, gradient);
         double alpha = TransferTable.correctOpacity(levoyOpacity(f, magnitude, value, radius, opacity),
                 frame.opacityExponent);

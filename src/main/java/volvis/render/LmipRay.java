@@ -1,13 +1,12 @@
 package volvis.render;
 
-import volvis.volume.Sampler;
 
 /**
  * {@code lmip} (Sato's local MIP): the first sample k with v[k] ≥ threshold·max that is a local maximum,
  * v[k] ≥ v[k−1] and v[k] > v[k+1] (outside the ray counts as −∞); if there is none, the largest sample.
  */
 final class LmipRay implements RayFunction {
-    private final Sampler sampler;
+    private final VoxelSampler sampler;
     private final ValueColoring coloring;
     private final double threshold;
 

@@ -13,6 +13,8 @@ import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.BooleanSupplier;
+import volvis.volume.GradientVolume;
+import volvis.volume.OnTheFlyGradients;
 import volvis.volume.Volume;
 
 /**
@@ -32,6 +34,10 @@ public final class RaycastRenderer {
     private final Volume volume;
     private volatile Volume spacedVolume;
     private volatile TransferTable transferTable;
+    private volatile GradientCache gradientCache;
+    private volatile SpaceCache boundsCache;
+    private volatile SpaceCache spaceCache;
+    private volatile boolean skipping = true;
     private ThreadPoolExecutor pool; // guarded by this
 
     /** A renderer for one loaded volume (as read from its file; the scene's spacing is applied per frame). */
@@ -84,8 +90,12 @@ public final class RaycastRenderer {
 
     private FrameJob execute(Scene scene, RenderOptions options, BooleanSupplier cancelled, int block, boolean argb) {
         Volume spaced = spaced(scene);
-        Frame frame = new Frame(scene, options, spaced,
-                scene.mode() == Mode.COMPOSITE ? table(scene, options, spaced) : null);
+        TransferTable table = scene.mode() == Mode.COMPOSITE ? table(scene, options, spaced) : null;
+        GradientCache gradients = Frame.needsGradients(scene) ? gradients(spaced, scene.mode() == Mode.LEVOY
+                || scene.mode() == Mode.KNISS) : null;
+        double largest = gradients == null ? 0 : gradients.largest;
+        Frame frame = new Frame(scene, options, spaced, table, gradients == null ? null : gradients.source, largest,
+                skipping ? emptySpace(scene, spaced, table, largest) : null);
         int columns = ceilDiv(scene.width(), block);
         int rows = ceilDiv(scene.height(), block);
         FrameJob job = argb
@@ -131,6 +141,104 @@ public final class RaycastRenderer {
         TransferTable t = TransferTable.build(tf, spaced.min(), spaced.max(), exponent);
         transferTable = t;
         return t;
+    }
+
+    /** Switches empty-space skipping off or on (for tests comparing the two paths; it never changes the image). */
+    void skipEmptySpace(boolean on) {
+        skipping = on;
+    }
+
+    /**
+     * Stored gradients (12 bytes a voxel) while they fit a quarter of the heap or exist already, else computed
+     * per sample from the voxels; with G (the largest |g|) where {@code needLargest}. Cached per spaced volume.
+     */
+    /** The last classified empty-space table (for tests), or null. */
+    EmptySpace spaceForTests() {
+        SpaceCache c = spaceCache;
+        return c == null ? null : c.space;
+    }
+
+    private GradientCache gradients(Volume spaced, boolean needLargest) {
+        GradientCache c = gradientCache;
+        if (c != null && c.volume == spaced && (!needLargest || !Double.isNaN(c.largest))) {
+            return c;
+        }
+        Object source;
+        double largest = Double.NaN;
+        if (storesGradients(spaced)) {
+            GradientVolume g = spaced.gradients();
+            source = g;
+            largest = g.maxMagnitude();
+        } else {
+            OnTheFlyGradients g = c != null && c.volume == spaced ? (OnTheFlyGradients) c.source : new OnTheFlyGradients(spaced);
+            source = g;
+            largest = needLargest ? g.maxMagnitude() : Double.NaN;
+        }
+        c = new GradientCache(spaced, source, largest);
+        gradientCache = c;
+        return c;
+    }
+
+    static boolean storesGradients(Volume v) {
+        return v.hasGradients() || 12L * v.voxelCount() <= Runtime.getRuntime().maxMemory() / 4;
+    }
+
+    /** The frame's empty-space skipping, rebuilt only when the volume, filter or classification changes; or null. */
+    private EmptySpace emptySpace(Scene scene, Volume spaced, TransferTable table, double largestGradient) {
+        Mode mode = scene.mode();
+        if (mode == Mode.SLICER || mode == Mode.LMIP) {
+            return null;
+        }
+        SpaceCache b = boundsCache;
+        if (b == null || b.volume != spaced || b.key != scene.interpolation()) {
+            b = new SpaceCache(spaced, scene.interpolation(), EmptySpace.bounds(spaced, scene.interpolation()));
+            boundsCache = b;
+        }
+        EmptySpace bounds = b.space;
+        if (mode == Mode.MIP) {
+            return bounds;
+        }
+        Object key = switch (mode) {
+            case COMPOSITE -> table;
+            case ISOSURFACE -> scene.effectiveIsoValue(spaced);
+            case LEVOY -> List.of(scene.levoy(), largestGradient);
+            case KNISS -> scene.kniss();
+            default -> throw new IllegalStateException(mode.toString());
+        };
+        SpaceCache c = spaceCache;
+        if (c != null && c.volume == spaced && c.space.bricks() == bounds.bricks() && c.key.equals(key)
+                && c.filter == scene.interpolation()) {
+            return c.space;
+        }
+        EmptySpace space = switch (mode) {
+            case COMPOSITE -> bounds.visibleWhereOpaque(table);
+            case ISOSURFACE -> bounds.visibleWhereRangeMeets(scene.effectiveIsoValue(spaced), Double.POSITIVE_INFINITY);
+            case LEVOY -> {
+                LevoySettings s = scene.levoy();
+                double reach = LevoyRay.reach(s, largestGradient);
+                yield s.opacity() > 0 ? bounds.visibleWhereRangeMeets(s.value() - reach, s.value() + reach)
+                        : bounds.visibleWhereRangeMeets(1, 0);
+            }
+            case KNISS -> {
+                KnissSettings s = scene.kniss();
+                double reach = KnissRay.reach(s);
+                yield s.opacity() > 0 && largestGradient > 0
+                        ? bounds.visibleWhereRangeMeets(s.value() - reach, s.value() + reach)
+                        : bounds.visibleWhereRangeMeets(1, 0);
+            }
+            default -> throw new IllegalStateException(mode.toString());
+        };
+        spaceCache = new SpaceCache(spaced, key, space, scene.interpolation());
+        return space;
+    }
+
+    private record GradientCache(Volume volume, Object source, double largest) {
+    }
+
+    private record SpaceCache(Volume volume, Object key, EmptySpace space, Object filter) {
+        SpaceCache(Volume volume, Object key, EmptySpace space) {
+            this(volume, key, space, null);
+        }
     }
 
     private void run(FrameJob job, int workers) {

@@ -1,10 +1,9 @@
 package volvis.render;
 
-import volvis.volume.Sampler;
 
 /** {@code slicer}: the value at the plane point P (the renderer passes P; outside the box it shows the background). */
 final class SlicerRay implements RayFunction {
-    private final Sampler sampler;
+    private final VoxelSampler sampler;
     private final ValueColoring coloring;
 
     SlicerRay(Frame frame) {

@@ -25,6 +25,8 @@ final class TransferTable {
     private final float[] table;    // r, g, b, α' per node, or null: exact evaluation
     private final double invDelta;
     private final int intervals;
+    /** opaqueBefore[i]: how many of the nodes 0 … i − 1 have a non-zero α' (for {@link #transparent}). */
+    private final int[] opaqueBefore;
 
     private TransferTable(TransferFunction tf, double lo, double hi, double exponent, float[] table, int intervals) {
         this.tf = tf;
@@ -34,6 +36,45 @@ final class TransferTable {
         this.table = table;
         this.intervals = intervals;
         this.invDelta = table == null || hi <= lo ? 0 : intervals / (hi - lo);
+        this.opaqueBefore = table == null ? null : new int[intervals + 2];
+        for (int i = 0; table != null && i <= intervals; i++) {
+            opaqueBefore[i + 1] = opaqueBefore[i] + (table[4 * i + 3] != 0 ? 1 : 0);
+        }
+    }
+
+    /**
+     * Whether {@link #lookup} gives α' = 0 for every value in [from, to]. Tabulated: a lookup interpolates
+     * the two nodes around its value, so it is 0 when every node from floor(x(from)) to floor(x(to)) + 1 is 0.
+     * Exact: the opacity is linear between control points, so it is 0 on the range when it is 0 at both ends
+     * and at every control point between them.
+     */
+    boolean transparent(double from, double to) {
+        if (table != null) {
+            int i0 = node(from);
+            int i1 = Math.min(node(to) + 1, intervals);
+            return opaqueBefore[i1 + 1] - opaqueBefore[i0] == 0;
+        }
+        double[] rgba = new double[4];
+        tf.evaluate(from, rgba);
+        if (rgba[3] > 0) {
+            return false;
+        }
+        tf.evaluate(to, rgba);
+        if (rgba[3] > 0) {
+            return false;
+        }
+        for (ControlPoint p : tf.points()) {
+            if (p.value() > from && p.value() < to && p.opacity() > 0) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /** The table node at or below {@code value}, clamped to 0 … intervals. */
+    private int node(double value) {
+        double x = (value - lo) * invDelta;
+        return x > 0 ? (x < intervals ? (int) x : intervals) : 0;
     }
 
     /** The table for {@code tf} over values [lo, hi] with opacity exponent p = step / h0. */

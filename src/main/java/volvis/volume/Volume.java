@@ -213,6 +213,14 @@ public final class Volume {
         return derived.gradients(this);
     }
 
+    /**
+     * The min/max table over bricks for points sampled with {@code filter} (empty-space skipping), built on
+     * first use and cached; independent of the spacing, so volumes made by {@link #withSpacing} share it.
+     */
+    public BrickMinMax bricks(Filter filter) {
+        return derived.bricks(this, BrickMinMax.padFor(filter));
+    }
+
     /** Whether the gradients have been computed already (for tests of laziness and for progress display). */
     public boolean hasGradients() {
         return derived.hasGradients();
@@ -234,13 +242,24 @@ public final class Volume {
         private volatile int[] range;
         private volatile long[] histogram;
         private volatile GradientVolume gradients;
+        private final BrickMinMax[] bricks = new BrickMinMax[2]; // by padding; guarded by this
 
-        /** A new cache for the same voxels at another spacing: value statistics carry over, gradients do not. */
+        /** A new cache for the same voxels at another spacing: value statistics and bricks carry over, gradients do not. */
         DerivedData forOtherSpacing() {
             DerivedData d = new DerivedData();
             d.range = range;
             d.histogram = histogram;
+            synchronized (this) {
+                System.arraycopy(bricks, 0, d.bricks, 0, bricks.length);
+            }
             return d;
+        }
+
+        synchronized BrickMinMax bricks(Volume v, int pad) {
+            if (bricks[pad] == null) {
+                bricks[pad] = BrickMinMax.compute(v, pad);
+            }
+            return bricks[pad];
         }
 
         int[] range(Volume v) {

@@ -1,0 +1,164 @@
+package volvis.render;
+
+import volvis.volume.BrickMinMax;
+import volvis.volume.Filter;
+import volvis.volume.Volume;
+
+/**
+ * Empty-space skipping over the volume's {@link BrickMinMax} bricks: for each brick, bounds on every value
+ * the frame's filter can return for a point inside it, and (for the classifying modes) whether any such
+ * value can have a non-zero opacity. A ray asks {@link #span} for the brick of its current sample and how
+ * many samples certainly stay in it, then skips the run when the brick is invisible. Skipped samples are
+ * exactly samples that contribute nothing, so the image does not change; the sample lattice t0 + k·step
+ * is kept (runs are counted in whole samples).
+ *
+ * <p>Bounds: nearest, trilinear and B-spline are convex combinations of the voxels they read, so a value
+ * lies within the brick's [min, max]; Catmull-Rom's weights are negative in places (per axis their
+ * absolute values sum to at most 1.25, so the positive ones to at most 1.477 in 3-D) and its value lies within
+ * [min − 0.4766·(max − min), max + 0.4766·(max − min)], clamped to the volume's range like the sampler.
+ * Each bound is widened by a rounding margin. Immutable and thread-safe.
+ */
+final class EmptySpace {
+    /** Catmull-Rom overshoot beyond the range of the voxels read, as a fraction of that range (0.4766, rounded up). */
+    static final double CUBIC_OVERSHOOT = 0.48;
+
+    private final BrickMinMax bricks;
+    private final double[] lower;
+    private final double[] upper;
+    private final boolean[] visible; // null: decided by the caller (MIP)
+    private final int maxX;
+    private final int maxY;
+    private final int maxZ;
+    private final int lastX;
+    private final int lastY;
+    private final int lastZ;
+    private final int bricksX;
+    private final int bricksXY;
+
+    private EmptySpace(EmptySpace e, boolean[] visible) {
+        this.bricks = e.bricks;
+        this.lower = e.lower;
+        this.upper = e.upper;
+        this.visible = visible;
+        this.maxX = e.maxX;
+        this.maxY = e.maxY;
+        this.maxZ = e.maxZ;
+        this.lastX = e.lastX;
+        this.lastY = e.lastY;
+        this.lastZ = e.lastZ;
+        this.bricksX = e.bricksX;
+        this.bricksXY = e.bricksXY;
+    }
+
+    private EmptySpace(BrickMinMax bricks, double[] lower, double[] upper, boolean[] visible, Volume v) {
+        this.bricks = bricks;
+        this.lower = lower;
+        this.upper = upper;
+        this.visible = visible;
+        this.maxX = v.dimX() - 1;
+        this.maxY = v.dimY() - 1;
+        this.maxZ = v.dimZ() - 1;
+        this.lastX = bricks.bricksX() - 1;
+        this.lastY = bricks.bricksY() - 1;
+        this.lastZ = bricks.bricksZ() - 1;
+        this.bricksX = bricks.bricksX();
+        this.bricksXY = bricks.bricksX() * bricks.bricksY();
+    }
+
+    /** Bounds only (MIP decides per ray with {@link #upper}). */
+    static EmptySpace bounds(Volume v, Filter filter) {
+        BrickMinMax b = v.bricks(filter);
+        double[] lo = new double[b.count()];
+        double[] hi = new double[b.count()];
+        double overshoot = filter == Filter.TRICUBIC ? CUBIC_OVERSHOOT : 0;
+        double margin = 1e-9 * (1 + v.max());
+        for (int i = 0; i < lo.length; i++) {
+            double range = b.max(i) - b.min(i);
+            lo[i] = Math.max(b.min(i) - overshoot * range, v.min()) - margin;
+            hi[i] = Math.min(b.max(i) + overshoot * range, v.max()) + margin;
+        }
+        return new EmptySpace(b, lo, hi, null, v);
+    }
+
+    /** Visible bricks: those whose value bounds meet [from, to] (isosurface, Levoy and Kniss opacity support). */
+    EmptySpace visibleWhereRangeMeets(double from, double to) {
+        boolean[] vis = new boolean[lower.length];
+        for (int i = 0; i < vis.length; i++) {
+            vis[i] = upper[i] >= from && lower[i] <= to;
+        }
+        return withVisible(vis);
+    }
+
+    /** Visible bricks: those where the composite table has a non-zero opacity somewhere within the bounds. */
+    EmptySpace visibleWhereOpaque(TransferTable table) {
+        boolean[] vis = new boolean[lower.length];
+        for (int i = 0; i < vis.length; i++) {
+            vis[i] = !table.transparent(lower[i], upper[i]);
+        }
+        return withVisible(vis);
+    }
+
+    private EmptySpace withVisible(boolean[] vis) {
+        return new EmptySpace(this, vis);
+    }
+
+    BrickMinMax bricks() {
+        return bricks;
+    }
+
+    boolean visible(int brick) {
+        return visible[brick];
+    }
+
+    /** An upper bound on every value sampled in {@code brick}. */
+    double upper(int brick) {
+        return upper[brick];
+    }
+
+    /** The number of bricks skipping may jump over (for tests). */
+    int invisibleCount() {
+        int n = 0;
+        for (boolean b : visible) {
+            n += b ? 0 : 1;
+        }
+        return n;
+    }
+
+    /**
+     * The brick of the sample at voxel position (x, y, z) (high 32 bits) and how many samples from it on,
+     * one (dx, dy, dz) apart, certainly lie in that brick (low 32 bits, at least 1).
+     */
+    long span(double x, double y, double z, double dx, double dy, double dz) {
+        double cx = x < 0 ? 0 : (x > maxX ? maxX : x);
+        double cy = y < 0 ? 0 : (y > maxY ? maxY : y);
+        double cz = z < 0 ? 0 : (z > maxZ ? maxZ : z);
+        int bx = Math.min((int) cx >> BrickMinMax.SHIFT, lastX);
+        int by = Math.min((int) cy >> BrickMinMax.SHIFT, lastY);
+        int bz = Math.min((int) cz >> BrickMinMax.SHIFT, lastZ);
+        double t = Math.min(exit(x, dx, bx, lastX), Math.min(exit(y, dy, by, lastY), exit(z, dz, bz, lastZ)));
+        // samples m < ceil(t) − 1, i.e. m < t − 1: a whole step inside the brick, whatever the rounding
+        double n = Math.ceil(t) - 1;
+        int run = n >= 1 ? (n < Integer.MAX_VALUE ? (int) n : Integer.MAX_VALUE) : 1;
+        long brick = bx + (long) bricksX * by + (long) bricksXY * bz;
+        return brick << 32 | run;
+    }
+
+    /** Steps until coordinate c moving by d per step leaves brick b's cells along one axis (infinite at the outer bricks). */
+    private static double exit(double c, double d, int b, int last) {
+        if (d > 0) {
+            return b == last ? Double.POSITIVE_INFINITY : ((b + 1) * BrickMinMax.SIDE - c) / d;
+        }
+        if (d < 0) {
+            return b == 0 ? Double.POSITIVE_INFINITY : (c - b * BrickMinMax.SIDE) / -d;
+        }
+        return Double.POSITIVE_INFINITY;
+    }
+
+    static int brick(long span) {
+        return (int) (span >>> 32);
+    }
+
+    static int run(long span) {
+        return (int) span;
+    }
+}

@@ -1,0 +1,153 @@
+package volvis.volume;
+
+import java.util.stream.IntStream;
+
+/**
+ * The same gradient field as {@link GradientVolume} (central differences in physical units, one-sided at
+ * the borders, interpolated trilinearly or taken at the nearest voxel) computed at the sample from the
+ * voxels themselves, so that nothing is stored: a 512³ volume needs no 1.6 GB gradient array. A trilinear
+ * gradient reads the 32 voxels of the 4×4×4 neighbourhood that the eight corners' differences use (48
+ * reads, cache-resident). Values are in double precision (the stored field rounds them to float).
+ * Immutable and thread-safe; allocates nothing per sample.
+ */
+public final class OnTheFlyGradients {
+    private final byte[] bytes;
+    private final short[] shorts;
+    private final int maxX;
+    private final int maxY;
+    private final int maxZ;
+    private final int strideY;
+    private final int strideZ;
+    private final double invSx;
+    private final double invSy;
+    private final double invSz;
+
+    public OnTheFlyGradients(Volume v) {
+        this.bytes = v.rawBytes();
+        this.shorts = v.rawShorts();
+        this.maxX = v.dimX() - 1;
+        this.maxY = v.dimY() - 1;
+        this.maxZ = v.dimZ() - 1;
+        this.strideY = v.dimX();
+        this.strideZ = v.dimX() * v.dimY();
+        this.invSx = 1 / v.spacing(0);
+        this.invSy = 1 / v.spacing(1);
+        this.invSz = 1 / v.spacing(2);
+    }
+
+    private int at(int i) {
+        return bytes != null ? bytes[i] & 0xFF : shorts[i] & 0xFFFF;
+    }
+
+    /** The trilinearly interpolated gradient at voxel coordinates (x, y, z), clamp-to-edge, written to out[0..2]. */
+    public void interpolate(double x, double y, double z, double[] out) {
+        x = x < 0 ? 0 : (x > maxX ? maxX : x);
+        y = y < 0 ? 0 : (y > maxY ? maxY : y);
+        z = z < 0 ? 0 : (z > maxZ ? maxZ : z);
+        int x0 = Math.min((int) x, Math.max(maxX - 1, 0));
+        int y0 = Math.min((int) y, Math.max(maxY - 1, 0));
+        int z0 = Math.min((int) z, Math.max(maxZ - 1, 0));
+        double fx = x - x0;
+        double fy = y - y0;
+        double fz = z - z0;
+        int x1 = Math.min(x0 + 1, maxX);
+        int y1 = Math.min(y0 + 1, maxY);
+        int z1 = Math.min(z0 + 1, maxZ);
+        // per axis and corner: the neighbours' offsets and 1 / (their distance · h)
+        int ax0 = Math.max(x0 - 1, 0);
+        int bx0 = Math.min(x0 + 1, maxX);
+        int ax1 = Math.max(x1 - 1, 0);
+        int bx1 = Math.min(x1 + 1, maxX);
+        double sx0 = invSx / (bx0 - ax0);
+        double sx1 = invSx / (bx1 - ax1);
+        int ay0 = Math.max(y0 - 1, 0) * strideY;
+        int by0 = Math.min(y0 + 1, maxY) * strideY;
+        int ay1 = Math.max(y1 - 1, 0) * strideY;
+        int by1 = Math.min(y1 + 1, maxY) * strideY;
+        double sy0 = invSy * strideY / (by0 - ay0);
+        double sy1 = invSy * strideY / (by1 - ay1);
+        int az0 = Math.max(z0 - 1, 0) * strideZ;
+        int bz0 = Math.min(z0 + 1, maxZ) * strideZ;
+        int az1 = Math.max(z1 - 1, 0) * strideZ;
+        int bz1 = Math.min(z1 + 1, maxZ) * strideZ;
+        double sz0 = invSz * strideZ / (bz0 - az0);
+        double sz1 = invSz * strideZ / (bz1 - az1);
+        int py0 = y0 * strideY;
+        int py1 = y1 * strideY;
+        int pz0 = z0 * strideZ;
+        int pz1 = z1 * strideZ;
+        double gx = lerp(lerp(
+                        lerp(dx(py0 + pz0, ax0, bx0, sx0), dx(py0 + pz0, ax1, bx1, sx1), fx),
+                        lerp(dx(py1 + pz0, ax0, bx0, sx0), dx(py1 + pz0, ax1, bx1, sx1), fx), fy),
+                lerp(
+                        lerp(dx(py0 + pz1, ax0, bx0, sx0), dx(py0 + pz1, ax1, bx1, sx1), fx),
+                        lerp(dx(py1 + pz1, ax0, bx0, sx0), dx(py1 + pz1, ax1, bx1, sx1), fx), fy), fz);
+        double gy = lerp(lerp(
+                        lerp(dx(x0 + pz0, ay0, by0, sy0), dx(x1 + pz0, ay0, by0, sy0), fx),
+                        lerp(dx(x0 + pz0, ay1, by1, sy1), dx(x1 + pz0, ay1, by1, sy1), fx), fy),
+                lerp(
+                        lerp(dx(x0 + pz1, ay0, by0, sy0), dx(x1 + pz1, ay0, by0, sy0), fx),
+                        lerp(dx(x0 + pz1, ay1, by1, sy1), dx(x1 + pz1, ay1, by1, sy1), fx), fy), fz);
+        double gz = lerp(lerp(
+                        lerp(dx(x0 + py0, az0, bz0, sz0), dx(x1 + py0, az0, bz0, sz0), fx),
+                        lerp(dx(x0 + py1, az0, bz0, sz0), dx(x1 + py1, az0, bz0, sz0), fx), fy),
+                lerp(
+                        lerp(dx(x0 + py0, az1, bz1, sz1), dx(x1 + py0, az1, bz1, sz1), fx),
+                        lerp(dx(x0 + py1, az1, bz1, sz1), dx(x1 + py1, az1, bz1, sz1), fx), fy), fz);
+        out[0] = gx;
+        out[1] = gy;
+        out[2] = gz;
+    }
+
+    /** (f[base + hi] − f[base + lo]) · scale: one central (or one-sided) difference. */
+    private double dx(int base, int lo, int hi, double scale) {
+        return (at(base + hi) - at(base + lo)) * scale;
+    }
+
+    /** The gradient of the nearest voxel, floor(x + 0.5) per axis, clamp-to-edge, written to out[0..2]. */
+    public void nearest(double x, double y, double z, double[] out) {
+        int ix = clampIndex((int) Math.floor((x < 0 ? 0 : x) + 0.5), maxX);
+        int iy = clampIndex((int) Math.floor((y < 0 ? 0 : y) + 0.5), maxY);
+        int iz = clampIndex((int) Math.floor((z < 0 ? 0 : z) + 0.5), maxZ);
+        voxelGradient(ix, iy, iz, out);
+    }
+
+    /** The central-difference gradient of voxel (ix, iy, iz), written to out[0..2]. */
+    public void voxelGradient(int ix, int iy, int iz, double[] out) {
+        int row = iy * strideY + iz * strideZ;
+        int ax = Math.max(ix - 1, 0);
+        int bx = Math.min(ix + 1, maxX);
+        int col = ix + iz * strideZ;
+        int ay = Math.max(iy - 1, 0);
+        int by = Math.min(iy + 1, maxY);
+        int pil = ix + iy * strideY;
+        int az = Math.max(iz - 1, 0);
+        int bz = Math.min(iz + 1, maxZ);
+        out[0] = bx > ax ? (at(row + bx) - at(row + ax)) * invSx / (bx - ax) : 0;
+        out[1] = by > ay ? (at(col + by * strideY) - at(col + ay * strideY)) * invSy / (by - ay) : 0;
+        out[2] = bz > az ? (at(pil + bz * strideZ) - at(pil + az * strideZ)) * invSz / (bz - az) : 0;
+    }
+
+    /** The largest gradient length over all voxels (one parallel pass, nothing stored). */
+    public double maxMagnitude() {
+        return IntStream.rangeClosed(0, maxZ).parallel().mapToDouble(z -> {
+            double[] g = new double[3];
+            double m = 0;
+            for (int y = 0; y <= maxY; y++) {
+                for (int x = 0; x <= maxX; x++) {
+                    voxelGradient(x, y, z, g);
+                    m = Math.max(m, g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+                }
+            }
+            return Math.sqrt(m);
+        }).max().orElse(0);
+    }
+
+    private static int clampIndex(int i, int max) {
+        return i > max ? max : i;
+    }
+
+    private static double lerp(double a, double b, double t) {
+        return a + (b - a) * t;
+    }
+}

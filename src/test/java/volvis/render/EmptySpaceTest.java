@@ -1,0 +1,119 @@
+package volvis.render;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static volvis.render.RaycastRendererFixtures.point;
+import static volvis.render.RaycastRendererFixtures.scene;
+import static volvis.render.RaycastRendererFixtures.tf;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Random;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Test;
+import volvis.volume.Filter;
+import volvis.volume.Sampler;
+import volvis.volume.Volume;
+import volvis.volume.VolumeIO;
+
+/**
+ * Empty-space skipping: every filter's samples stay within their brick's bounds, and skipping leaves the
+ * image unchanged (against the no-skip path) on a real CT with random transfer functions and every mode.
+ */
+class EmptySpaceTest {
+    private static final Path CT = Path.of("..", "shared", "datasets", "real", "ct_lidc2_chest_256x256x133_uint8.fld");
+
+    @Test
+    void samplesLieWithinTheBoundsOfTheirBrick() {
+        Random random = new Random(11);
+        int[] dims = {21, 18, 12};
+        short[] data = new short[dims[0] * dims[1] * dims[2]];
+        for (int i = 0; i < data.length; i++) {
+            // sharp steps next to flat bricks: where Catmull-Rom overshoots most
+            data[i] = (short) (random.nextInt(4) == 0 ? random.nextInt(65536) : 1000);
+        }
+        Volume v = Volume.ofShorts("steps", dims, new double[] {1, 1, 1}, data);
+        for (Filter f : Filter.values()) {
+            EmptySpace space = EmptySpace.bounds(v, f);
+            Sampler sampler = Sampler.of(f, v);
+            VoxelSampler fast = new VoxelSampler(f, v);
+            for (int n = 0; n < 20000; n++) {
+                double x = -0.2 + random.nextDouble() * 20.4;
+                double y = -0.2 + random.nextDouble() * 17.4;
+                double z = -0.2 + random.nextDouble() * 11.4;
+                if (n % 7 == 0) {
+                    x = Math.rint(x); // cell and brick borders
+                }
+                double s = sampler.sample(x, y, z);
+                assertEquals(s, fast.sample(x, y, z), 0, f + " fast path at " + x + "," + y + "," + z);
+                int b = EmptySpace.brick(space.span(x, y, z, 0.3, -0.2, 0.1));
+                assertTrue(s <= space.upper(b), f + " sample " + s + " above its brick's bound at " + x + "," + y + "," + z);
+            }
+        }
+    }
+
+    @Test
+    void runsNeverLeaveTheirBrick() {
+        Volume v = Volume.ofBytes("v", new int[] {40, 30, 20}, new double[] {1, 1, 1}, new byte[40 * 30 * 20]);
+        EmptySpace space = EmptySpace.bounds(v, Filter.TRILINEAR);
+        Random random = new Random(5);
+        for (int n = 0; n < 2000; n++) {
+            double x = random.nextDouble() * 39;
+            double y = random.nextDouble() * 29;
+            double z = random.nextDouble() * 19;
+            double dx = (random.nextDouble() - 0.5) * (n % 3 == 0 ? 0 : 1);
+            double dy = (random.nextDouble() - 0.5);
+            double dz = (random.nextDouble() - 0.5) * 0.01;
+            long span = space.span(x, y, z, dx, dy, dz);
+            int run = Math.min(EmptySpace.run(span), 500);
+            for (int m = 0; m < run; m++) {
+                double px = x + m * dx;
+                double py = y + m * dy;
+                double pz = z + m * dz;
+                assertEquals(EmptySpace.brick(span), EmptySpace.brick(space.span(px, py, pz, dx, dy, dz)),
+                        "sample " + m + " of a run of " + run);
+            }
+        }
+    }
+
+    @Test
+    void skippingLeavesEveryModeUnchangedOnARealCt() throws IOException {
+        Assumptions.assumeTrue(Files.isRegularFile(CT), "shared datasets absent");
+        Volume ct = VolumeIO.read(CT).withSpacing(new double[] {1.40625, 1.40625, 2.5});
+        Random random = new Random(2024);
+        RaycastRenderer skipping = new RaycastRenderer(ct);
+        RaycastRenderer plain = new RaycastRenderer(ct);
+        plain.skipEmptySpace(false);
+        Filter[] filters = {Filter.TRILINEAR, Filter.NEAREST, Filter.TRICUBIC, Filter.BSPLINE};
+        int skippedSomewhere = 0;
+        for (int trial = 0; trial < 12; trial++) {
+            Filter f = filters[trial % filters.length];
+            double a = 60 + random.nextDouble() * 120;
+            double w = 2 + random.nextDouble() * 40;
+            TransferFunction t = tf(point(0, 0, 0, 0, 0), point(a, 0.3, 0.2, 0.1, 0),
+                    point(a + w, random.nextDouble(), random.nextDouble(), 1, 0.05 + 0.5 * random.nextDouble()),
+                    point(Math.min(a + 2 * w, 254), 1, 1, 1, 0), point(255, 1, 1, 1, random.nextInt(2) * 0.3));
+            View view = new View(random.nextDouble() * 360, random.nextDouble() * 180 - 90, 0, 1, 0, 0);
+            Shading shading = trial % 2 == 0 ? Shading.of(ShadingModel.PHONG) : Shading.NONE;
+            Scene base = scene(Mode.COMPOSITE, 40, 40).spacing(ct.spacing()).view(view).interpolation(f)
+                    .step(0.7 + random.nextDouble()).transferFunction(t).shading(shading)
+                    .iso(new IsoSettings(a + w, Color3.WHITE, true))
+                    .levoy(new LevoySettings(a + w, 0.5, 0.6, Color3.WHITE))
+                    .kniss(new KnissSettings(a + w, 20, 0, 500, 0.5, Color3.WHITE)).build();
+            for (Mode mode : new Mode[] {Mode.COMPOSITE, Mode.MIP, Mode.ISOSURFACE, Mode.LEVOY, Mode.KNISS}) {
+                Scene s = base.toBuilder().mode(mode).build();
+                RenderOptions options = RenderOptions.full().withThreads(2);
+                double[] expected = plain.renderColors(s, options);
+                double[] actual = skipping.renderColors(s, options);
+                for (int i = 0; i < expected.length; i++) {
+                    assertEquals(expected[i], actual[i], 1e-9, mode + " " + f + " trial " + trial + " channel " + i);
+                }
+            }
+            if (skipping.spaceForTests() != null && skipping.spaceForTests().invisibleCount() > 0) {
+                skippedSomewhere++;
+            }
+        }
+        assertTrue(skippedSomewhere > 6, "skipping must have had invisible bricks to skip: " + skippedSomewhere);
+    }
+}
