@@ -1,5 +1,6 @@
 package volvis.render;
 
+import volvis.volume.BrickedVoxels;
 import volvis.volume.Filter;
 import volvis.volume.GradientVolume;
 import volvis.volume.OnTheFlyGradients;
@@ -48,20 +49,21 @@ final class Frame {
     /** A frame without empty-space skipping, with the volume's stored gradients where the scene needs them. */
     Frame(Scene scene, RenderOptions options, Volume volume, TransferTable transferTable) {
         this(scene, options, volume, transferTable, needsGradients(scene) ? volume.gradients() : null,
-                needsGradients(scene) ? volume.gradients().maxMagnitude() : 0, null);
+                needsGradients(scene) ? volume.gradients().maxMagnitude() : 0, null, null);
     }
 
     /**
      * @param gradientSource where the scene needs gradients: a {@link GradientVolume} (stored) or an
      *                       {@link OnTheFlyGradients}; else null
+     * @param bricked        the voxels in bricks for the fast trilinear and nearest paths, or null
      */
     Frame(Scene scene, RenderOptions options, Volume volume, TransferTable transferTable, Object gradientSource,
-          double largestGradient, EmptySpace emptySpace) {
+          double largestGradient, EmptySpace emptySpace, BrickedVoxels bricked) {
         this.scene = scene;
         this.options = options;
         this.volume = volume;
         this.camera = Camera.of(scene, volume);
-        this.sampler = new VoxelSampler(scene.interpolation(), volume);
+        this.sampler = new VoxelSampler(scene.interpolation(), volume, bricked);
         this.emptySpace = emptySpace;
         this.largestGradient = largestGradient;
         Mode mode = scene.mode();

@@ -13,6 +13,7 @@ import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.BooleanSupplier;
+import volvis.volume.BrickedVoxels;
 import volvis.volume.GradientVolume;
 import volvis.volume.OnTheFlyGradients;
 import volvis.volume.Volume;
@@ -38,6 +39,7 @@ public final class RaycastRenderer {
     private volatile SpaceCache boundsCache;
     private volatile SpaceCache spaceCache;
     private volatile boolean skipping = true;
+    private volatile BrickedVoxels bricked;
     private ThreadPoolExecutor pool; // guarded by this
 
     /** A renderer for one loaded volume (as read from its file; the scene's spacing is applied per frame). */
@@ -95,7 +97,8 @@ public final class RaycastRenderer {
                 || scene.mode() == Mode.KNISS) : null;
         double largest = gradients == null ? 0 : gradients.largest;
         Frame frame = new Frame(scene, options, spaced, table, gradients == null ? null : gradients.source, largest,
-                skipping ? emptySpace(scene, spaced, table, largest) : null);
+                skipping ? emptySpace(scene, spaced, table, largest) : null,
+                VoxelSampler.usesBricks(scene.interpolation()) && scene.mode() != Mode.SLICER ? bricked() : null);
         int columns = ceilDiv(scene.width(), block);
         int rows = ceilDiv(scene.height(), block);
         FrameJob job = argb
@@ -143,6 +146,24 @@ public final class RaycastRenderer {
         return t;
     }
 
+    /**
+     * The addressing of the loaded volume's voxels for the fast sampling paths (the same for every spacing):
+     * the volume's own arrays; an 8³-bricked copy with -Dvolvis.brickedLayout=true (measured: no faster on
+     * the 2-core test machine, and it doubles the voxel memory; see docs/performance.md).
+     */
+    private BrickedVoxels bricked() {
+        BrickedVoxels b = bricked;
+        if (b == null) {
+            synchronized (this) {
+                if (bricked == null) {
+                    bricked = Boolean.getBoolean("volvis.brickedLayout") ? BrickedVoxels.of(volume) : BrickedVoxels.linear(volume);
+                }
+                b = bricked;
+            }
+        }
+        return b;
+    }
+
     /** Switches empty-space skipping off or on (for tests comparing the two paths; it never changes the image). */
     void skipEmptySpace(boolean on) {
         skipping = on;
@@ -180,6 +201,10 @@ public final class RaycastRenderer {
     }
 
     static boolean storesGradients(Volume v) {
+        String forced = System.getProperty("volvis.gradients", ""); // "stored" or "computed": for measurements
+        if (!forced.isEmpty()) {
+            return forced.equals("stored");
+        }
         return v.hasGradients() || 12L * v.voxelCount() <= Runtime.getRuntime().maxMemory() / 4;
     }
 

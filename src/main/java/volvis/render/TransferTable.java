@@ -139,6 +139,12 @@ final class TransferTable {
         if (alpha >= 1) {
             return 1;
         }
+        if (exponent == 0.5) {
+            return 1 - Math.sqrt(1 - alpha); // the common step of half the spacing, without pow
+        }
+        if (exponent == 2) {
+            return alpha * (2 - alpha);
+        }
         return 1 - Math.pow(1 - alpha, exponent);
     }
 

@@ -1,14 +1,16 @@
 package volvis.render;
 
+import volvis.volume.BrickedVoxels;
 import volvis.volume.Filter;
 import volvis.volume.Sampler;
 import volvis.volume.Volume;
 
 /**
  * The frame's sampler behind one final class, so that the per-sample call is monomorphic and inlined:
- * trilinear and nearest over raw 8- or 16-bit voxels are done here directly (the same arithmetic as
- * {@link volvis.volume.TrilinearSampler} and {@link volvis.volume.NearestSampler}), every other filter
- * goes through the volume's {@link Sampler}. The switch is on a final field, so it is predicted perfectly.
+ * trilinear and nearest over the bricked 8- or 16-bit voxels ({@link BrickedVoxels}: the eight neighbours
+ * of a point mostly share a few cache lines) are done here directly, with the same arithmetic as
+ * {@link volvis.volume.TrilinearSampler} and {@link volvis.volume.NearestSampler}; every other filter goes
+ * through the volume's {@link Sampler}. The switch is on a final field, so it is predicted perfectly.
  * Immutable and thread-safe.
  */
 final class VoxelSampler {
@@ -22,18 +24,23 @@ final class VoxelSampler {
     private final int kind;
     private final byte[] bytes;
     private final short[] shorts;
+    private final int[] xOffset;
+    private final int[] yOffset;
+    private final int[] zOffset;
     private final int maxX;
     private final int maxY;
     private final int maxZ;
-    private final int strideY;
-    private final int strideZ;
 
-    VoxelSampler(Filter filter, Volume volume) {
+    /** @param bricked the volume's voxels in bricks, for the trilinear and nearest paths (null: generic only) */
+    VoxelSampler(Filter filter, Volume volume, BrickedVoxels bricked) {
         this.sampler = Sampler.of(filter, volume);
-        this.bytes = volume.rawBytes();
-        this.shorts = volume.rawShorts();
+        this.bytes = bricked == null ? null : bricked.bytes();
+        this.shorts = bricked == null ? null : bricked.shorts();
+        this.xOffset = bricked == null ? null : bricked.xOffsets();
+        this.yOffset = bricked == null ? null : bricked.yOffsets();
+        this.zOffset = bricked == null ? null : bricked.zOffsets();
         boolean eight = bytes != null;
-        this.kind = switch (filter) {
+        this.kind = bricked == null ? GENERIC : switch (filter) {
             case TRILINEAR -> eight ? TRILINEAR_8 : TRILINEAR_16;
             case NEAREST -> eight ? NEAREST_8 : NEAREST_16;
             default -> GENERIC;
@@ -41,28 +48,25 @@ final class VoxelSampler {
         this.maxX = volume.dimX() - 1;
         this.maxY = volume.dimY() - 1;
         this.maxZ = volume.dimZ() - 1;
-        this.strideY = volume.dimX();
-        this.strideZ = volume.dimX() * volume.dimY();
     }
 
-    Sampler sampler() {
-        return sampler;
+    /** Whether the scene's filter uses the bricked voxels. */
+    static boolean usesBricks(Filter filter) {
+        return filter == Filter.TRILINEAR || filter == Filter.NEAREST;
     }
 
     /** The value at voxel coordinates (x, y, z), as the scene's filter defines it. */
     double sample(double x, double y, double z) {
         return switch (kind) {
-            case TRILINEAR_8, TRILINEAR_16 -> trilinear(x, y, z);
-            case NEAREST_8, NEAREST_16 -> nearest(x, y, z);
+            case TRILINEAR_8 -> trilinear8(x, y, z);
+            case TRILINEAR_16 -> trilinear16(x, y, z);
+            case NEAREST_8 -> bytes[nearest(x, y, z)] & 0xFF;
+            case NEAREST_16 -> shorts[nearest(x, y, z)] & 0xFFFF;
             default -> sampler.sample(x, y, z);
         };
     }
 
-    private int voxel(int i) {
-        return kind == TRILINEAR_8 || kind == NEAREST_8 ? bytes[i] & 0xFF : shorts[i] & 0xFFFF;
-    }
-
-    private double trilinear(double x, double y, double z) {
+    private double trilinear8(double x, double y, double z) {
         x = x < 0 ? 0 : (x > maxX ? maxX : x);
         y = y < 0 ? 0 : (y > maxY ? maxY : y);
         z = z < 0 ? 0 : (z > maxZ ? maxZ : z);
@@ -72,25 +76,61 @@ final class VoxelSampler {
         double fx = x - x0;
         double fy = y - y0;
         double fz = z - z0;
-        int ox = x0 < maxX ? 1 : 0;
-        int oy = y0 < maxY ? strideY : 0;
-        int oz = z0 < maxZ ? strideZ : 0;
-        int i = x0 + strideY * y0 + strideZ * z0;
-        double c00 = lerp(voxel(i), voxel(i + ox), fx);
-        double c10 = lerp(voxel(i + oy), voxel(i + oy + ox), fx);
-        double c01 = lerp(voxel(i + oz), voxel(i + oz + ox), fx);
-        double c11 = lerp(voxel(i + oz + oy), voxel(i + oz + oy + ox), fx);
+        int ax = xOffset[x0];
+        int bx = xOffset[x0 < maxX ? x0 + 1 : x0];
+        int ay = yOffset[y0];
+        int by = yOffset[y0 < maxY ? y0 + 1 : y0];
+        int az = zOffset[z0];
+        int bz = zOffset[z0 < maxZ ? z0 + 1 : z0];
+        byte[] v = bytes;
+        int i00 = ay + az;
+        int i10 = by + az;
+        int i01 = ay + bz;
+        int i11 = by + bz;
+        double c00 = lerp(v[i00 + ax] & 0xFF, v[i00 + bx] & 0xFF, fx);
+        double c10 = lerp(v[i10 + ax] & 0xFF, v[i10 + bx] & 0xFF, fx);
+        double c01 = lerp(v[i01 + ax] & 0xFF, v[i01 + bx] & 0xFF, fx);
+        double c11 = lerp(v[i11 + ax] & 0xFF, v[i11 + bx] & 0xFF, fx);
         return lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz);
     }
 
-    private double nearest(double x, double y, double z) {
+    private double trilinear16(double x, double y, double z) {
+        x = x < 0 ? 0 : (x > maxX ? maxX : x);
+        y = y < 0 ? 0 : (y > maxY ? maxY : y);
+        z = z < 0 ? 0 : (z > maxZ ? maxZ : z);
+        int x0 = (int) x;
+        int y0 = (int) y;
+        int z0 = (int) z;
+        double fx = x - x0;
+        double fy = y - y0;
+        double fz = z - z0;
+        int ax = xOffset[x0];
+        int bx = xOffset[x0 < maxX ? x0 + 1 : x0];
+        int ay = yOffset[y0];
+        int by = yOffset[y0 < maxY ? y0 + 1 : y0];
+        int az = zOffset[z0];
+        int bz = zOffset[z0 < maxZ ? z0 + 1 : z0];
+        short[] v = shorts;
+        int i00 = ay + az;
+        int i10 = by + az;
+        int i01 = ay + bz;
+        int i11 = by + bz;
+        double c00 = lerp(v[i00 + ax] & 0xFFFF, v[i00 + bx] & 0xFFFF, fx);
+        double c10 = lerp(v[i10 + ax] & 0xFFFF, v[i10 + bx] & 0xFFFF, fx);
+        double c01 = lerp(v[i01 + ax] & 0xFFFF, v[i01 + bx] & 0xFFFF, fx);
+        double c11 = lerp(v[i11 + ax] & 0xFFFF, v[i11 + bx] & 0xFFFF, fx);
+        return lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz);
+    }
+
+    /** The bricked index of the nearest voxel, floor(x + 0.5) per axis, clamp-to-edge. */
+    private int nearest(double x, double y, double z) {
         int ix = (int) Math.floor(x + 0.5);
         int iy = (int) Math.floor(y + 0.5);
         int iz = (int) Math.floor(z + 0.5);
         ix = ix < 0 ? 0 : (ix > maxX ? maxX : ix);
         iy = iy < 0 ? 0 : (iy > maxY ? maxY : iy);
         iz = iz < 0 ? 0 : (iz > maxZ ? maxZ : iz);
-        return voxel(ix + strideY * iy + strideZ * iz);
+        return xOffset[ix] + yOffset[iy] + zOffset[iz];
     }
 
     private static double lerp(double a, double b, double t) {
