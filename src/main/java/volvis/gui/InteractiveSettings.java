@@ -6,7 +6,7 @@ import volvis.render.RenderOptions;
 public final class InteractiveSettings {
     private boolean enabled = true;
     private double stepMultiplier = 2;
-    private int blockSize = 2;
+    private int blockSize = 3; // with step ×2: under 40 ms on 256³ at 512×512 (docs/performance.md)
 
     public boolean enabled() {
         return enabled;
