@@ -47,8 +47,10 @@ class EmptySpaceTest {
                     x = Math.rint(x); // cell and brick borders
                 }
                 double s = sampler.sample(x, y, z);
-                assertEquals(s, fast.sample(x, y, z), 0, f + " bricked fast path at " + x + "," + y + "," + z);
-                assertEquals(s, linear.sample(x, y, z), 0, f + " linear fast path at " + x + "," + y + "," + z);
+                // The renderer's fast paths weigh the same voxels in another order: equal up to rounding.
+                double rounding = 1e-12 * Math.max(1, Math.abs(s));
+                assertEquals(s, fast.sample(x, y, z), rounding, f + " bricked fast path at " + x + "," + y + "," + z);
+                assertEquals(s, linear.sample(x, y, z), rounding, f + " linear fast path at " + x + "," + y + "," + z);
                 int b = EmptySpace.brick(space.span(x, y, z, 0.3, -0.2, 0.1));
                 assertTrue(s <= space.upper(b), f + " sample " + s + " above its brick's bound at " + x + "," + y + "," + z);
             }
