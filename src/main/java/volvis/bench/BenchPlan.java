@@ -44,7 +44,7 @@ public record BenchPlan(String name, int side, boolean realData, List<Double> ml
     public static BenchPlan full() {
         return new BenchPlan("full", 512, true, List.of(2.0, 1.0, 0.5, 0.25, 0.125), List.of(2.0, 1.0, 0.5, 0.25),
                 List.of(Filter.TRILINEAR, Filter.TRICUBIC), List.of(2, 4), List.of(Filter.TRILINEAR),
-                List.of(1.0, 0.99, 0.95), List.of(1.0, 0.5), 0.5, 0.02, 0.1, 128, 2, 5, 2000, 2_000_000);
+                List.of(1.0, 0.99, 0.95), List.of(1.0, 0.5), 0.5, 0.02, 0.05, 128, 2, 5, 2000, 2_000_000);
     }
 
     /** A small subset for tests: Marschner–Lobb only, 96×96, fewer repeats; about a minute on 2 cores. */
