@@ -12,6 +12,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
+import volvis.volume.ChannelCountMismatchException;
 import volvis.volume.RawLayout;
 import volvis.volume.ValueMapping;
 import volvis.volume.Volume;
@@ -21,7 +22,7 @@ import volvis.volume.VoxelType;
 
 /** {@code volvis info FILE [--json]}: what a volume file holds, as text or as one JSON object. */
 final class InfoCommand implements Command {
-    static final String USAGE = "info FILE [--json] [--dims X,Y,Z [--type uint8|uint16] [--endian little|big] [--offset N]]";
+    static final String USAGE = "info FILE [--json] [--single-channel] [--dims X,Y,Z [--type uint8|uint16] [--endian little|big] [--offset N]]";
 
     private static final Set<String> RAW_OPTIONS = Set.of("--dims", "--type", "--endian", "--offset");
 
@@ -37,11 +38,18 @@ final class InfoCommand implements Command {
 
     @Override
     public int run(List<String> tokens, PrintStream out, PrintStream err) throws IOException {
-        Args args = Args.parse(tokens, RAW_OPTIONS, Set.of("--json"), Map.of(), USAGE);
+        Args args = Args.parse(tokens, RAW_OPTIONS, Set.of("--json", "--single-channel"), Map.of(), USAGE);
         Path file = Path.of(args.onlyPositional("FILE"));
         RawLayout layout = rawLayout(args);
         Command.requireFile(file, "the volume to inspect");
-        Volume volume = layout != null ? VolumeIO.readRaw(file, layout) : VolumeIO.read(file);
+        Volume volume;
+        try {
+            volume = layout != null ? VolumeIO.readRaw(file, layout)
+                    : VolumeIO.read(file, args.has("--single-channel") ? VolumeIO.ReadOptions.singleChannel()
+                            : VolumeIO.ReadOptions.DEFAULT);
+        } catch (ChannelCountMismatchException e) {
+            throw new IOException(e.getMessage() + ": add --single-channel to read it so", e);
+        }
         String format = layout != null ? VolumeFormat.RAW.key() : VolumeIO.detectFormat(file).key();
         out.println(args.has("--json") ? json(file, format, volume) : text(file, format, volume));
         return 0;

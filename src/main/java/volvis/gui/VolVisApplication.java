@@ -23,8 +23,10 @@ import javax.swing.WindowConstants;
 import volvis.render.Mode;
 import volvis.render.Scene;
 import volvis.render.SceneIO;
+import volvis.volume.ChannelCountMismatchException;
 import volvis.volume.RawLayout;
 import volvis.volume.Volume;
+import volvis.volume.VolumeIO;
 
 /**
  * The desktop application: the render view on the left, the Load, Raycaster, Transfer function and
@@ -177,8 +179,33 @@ public final class VolVisApplication {
         status.setText("Loading " + file.getFileName() + "…");
         Scene previous = state.scene();
         Dimension d = renderPanel.renderSize();
-        return loader.loadVolume(file, layout, v -> SceneDefaults.forVolume(v, file, previous, d.width, d.height))
-                .thenApply(this::loaded);
+        java.util.function.Function<Volume, Scene> sceneFor =
+                v -> SceneDefaults.forVolume(v, file, previous, d.width, d.height);
+        Optional<RawLayout> chosen = layout;
+        return loader.loadVolume(file, layout, sceneFor).thenApply(this::loaded).exceptionallyCompose(e -> {
+            Throwable cause = e instanceof java.util.concurrent.CompletionException && e.getCause() != null
+                    ? e.getCause() : e;
+            if (cause instanceof ChannelCountMismatchException mismatch) {
+                if (askSingleChannel(mismatch)) {
+                    return loader.loadVolume(file, chosen, VolumeIO.ReadOptions.singleChannel(), sceneFor)
+                            .thenApply(this::loaded);
+                }
+                status.setText("Not loaded: " + file.getFileName());
+            }
+            return CompletableFuture.failedFuture(cause);
+        });
+    }
+
+    /** The header contradicts its data but one channel fits exactly: ask whether to read it so. */
+    private boolean askSingleChannel(ChannelCountMismatchException e) {
+        String text = "<html><body style='width: 420px'>" + escapeHtml(VolumeLoader.message(e))
+                + "<br><br>Read it as one channel per voxel?</body></html>";
+        return JOptionPane.showConfirmDialog(frame, text, "Inconsistent volume header", JOptionPane.YES_NO_OPTION,
+                JOptionPane.WARNING_MESSAGE) == JOptionPane.YES_OPTION;
+    }
+
+    private static String escapeHtml(String s) {
+        return s.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;");
     }
 
     public CompletableFuture<VolumeLoader.Loaded> openScene(Path file) {

@@ -12,6 +12,7 @@ import javax.swing.SwingWorker;
 import volvis.render.SceneIO;
 import volvis.render.Scene;
 import volvis.volume.RawLayout;
+import volvis.volume.ChannelCountMismatchException;
 import volvis.volume.Volume;
 import volvis.volume.VolumeIO;
 
@@ -47,8 +48,17 @@ public final class VolumeLoader {
      */
     public CompletableFuture<Loaded> loadVolume(Path file, Optional<RawLayout> layout,
                                                 java.util.function.Function<Volume, Scene> sceneFor) {
+        return loadVolume(file, layout, VolumeIO.ReadOptions.DEFAULT, sceneFor);
+    }
+
+    /**
+     * As {@link #loadVolume(Path, Optional, java.util.function.Function)} with reader options. A
+     * {@link ChannelCountMismatchException} is not reported here: the caller offers the one-channel reading.
+     */
+    public CompletableFuture<Loaded> loadVolume(Path file, Optional<RawLayout> layout, VolumeIO.ReadOptions options,
+                                                java.util.function.Function<Volume, Scene> sceneFor) {
         return run(() -> {
-            Volume v = layout.isPresent() ? VolumeIO.readRaw(file, layout.get()) : VolumeIO.read(file);
+            Volume v = layout.isPresent() ? VolumeIO.readRaw(file, layout.get()) : VolumeIO.read(file, options);
             prepare(v);
             return new Loaded(v, file, formatName(file, layout.isPresent()), sceneFor.apply(v));
         });
@@ -84,7 +94,9 @@ public final class VolumeLoader {
                     result.complete(get());
                 } catch (ExecutionException e) {
                     Throwable cause = e.getCause() != null ? e.getCause() : e;
-                    onError.accept(message(cause));
+                    if (!(cause instanceof ChannelCountMismatchException)) {
+                        onError.accept(message(cause));
+                    }
                     result.completeExceptionally(cause);
                 } catch (InterruptedException e) {
                     Thread.currentThread().interrupt();

@@ -92,11 +92,11 @@ final class MetaImageReader {
         long available = dataSize - base - Math.max(headerSize, 0);
         if (available < payload) {
             if (channels > 1 && available == oneChannel) {
-                throw new VolumeFormatException(file, "header and data contradict each other: ElementNumberOfChannels = "
+                throw new ChannelCountMismatchException(file, "header and data contradict each other: ElementNumberOfChannels = "
                         + channels + " with " + shape + " claims " + payload + " bytes of data, but " + dataName + " holds "
                         + available + (headerSize == -1 ? "" : " after the header") + ", exactly one channel per voxel"
                         + (headerSize == -1 ? " (HeaderSize = -1 would put the data at the end)" : "")
-                        + ". To read it as one channel, use VolumeIO.read(file, VolumeIO.ReadOptions.singleChannel())");
+                        + "; it can be read as one channel (single-channel reading)");
             }
             throw new VolumeFormatException(file, "truncated: " + shape + (channels > 1 ? " x " + channels + " channels" : "")
                     + " needs " + payload + " bytes, " + dataName + " holds " + available

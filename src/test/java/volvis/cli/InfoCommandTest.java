@@ -12,17 +12,12 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Set;
 import org.junit.jupiter.api.Assumptions;
-import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import volvis.volume.Volume;
 import volvis.volume.VolumeIO;
 
-/**
- * {@code volvis info} on real and synthetic volumes. Every test here reads a volume through VolumeIO, so
- * they wait on the volume readers (tag {@code needs-volume-readers}).
- */
-@Tag("needs-volume-readers")
+/** {@code volvis info} on real and synthetic volumes. */
 class InfoCommandTest {
     private static final Path REAL = Path.of("..", "shared", "datasets", "real");
     private static final String HEADSQ = "ct_vtk_headsq_64x64x93_uint16";
@@ -154,5 +149,22 @@ class InfoCommandTest {
         assertTrue(r.out().contains("5 x 6 x 7"), r.toString());
         assertTrue(r.out().contains("uint8"), r.toString());
         assertTrue(r.out().contains("10 .. 209"), r.toString());
+    }
+
+    @Test
+    void contradictingChannelCountIsExplainedAndSingleChannelReadsIt() {
+        Path teddy = Path.of("..", "shared", "datasets", "volvis", "original", "Teddybear.mhd");
+        Assumptions.assumeTrue(Files.isRegularFile(teddy), "shared datasets not present");
+        CliResult refused = CliResult.run("info", teddy.toString());
+        assertEquals(Main.BAD_INPUT, refused.status(), refused.toString());
+        assertTrue(refused.err().contains("ElementNumberOfChannels = 4") && refused.err().contains("--single-channel"),
+                refused.toString());
+        assertTrue(!refused.hasStackTrace(), refused.toString());
+
+        JsonObject o = infoJson("info", teddy.toString(), "--single-channel", "--json");
+        assertEquals("uint8", o.get("type").getAsString());
+        assertEquals(128, o.getAsJsonArray("dims").get(0).getAsInt());
+        assertEquals(62, o.getAsJsonArray("dims").get(2).getAsInt());
+        assertSpacing(new double[] {2.8, 2.8, 5}, o.getAsJsonArray("spacing"));
     }
 }

@@ -185,6 +185,37 @@ class ApplicationTest {
         assertArrayEquals(before.argb(), after.argb(), "and is still shown");
     }
 
+    @Test
+    void contradictingChannelCountOffersTheOneChannelReading() throws Exception {
+        Path teddy = Path.of("..", "shared", "datasets", "volvis", "original", "Teddybear.mhd");
+        Assumptions.assumeTrue(Files.isRegularFile(teddy), "shared datasets not present");
+        CompletableFuture<VolumeLoader.Loaded> load = onEdt(() -> app.openVolume(teddy));
+        waitFor("the question", () -> GuiTestSupport.visibleDialog() != null);
+        JDialog dialog = onEdt(GuiTestSupport::visibleDialog);
+        String text = onEdt(() -> findText(dialog));
+        assertTrue(text.contains("ElementNumberOfChannels = 4") && text.contains("one channel"), text);
+        runOnEdt(() -> findButton(dialog, "Yes").doClick());
+        VolumeLoader.Loaded loaded = load.get(GuiTestSupport.TIMEOUT_MS, TimeUnit.MILLISECONDS);
+        assertArrayEquals(new int[] {128, 128, 62}, loaded.volume().dims());
+        assertEquals("Teddybear.mhd", onEdt(() -> app.state().volume().name()));
+        assertViewIsHeadlessRender("teddy bear read as one channel");
+    }
+
+    private static javax.swing.AbstractButton findButton(java.awt.Container c, String label) {
+        for (java.awt.Component child : c.getComponents()) {
+            if (child instanceof javax.swing.AbstractButton b && label.equals(b.getText())) {
+                return b;
+            }
+            if (child instanceof java.awt.Container inner) {
+                javax.swing.AbstractButton found = findButton(inner, label);
+                if (found != null) {
+                    return found;
+                }
+            }
+        }
+        return null;
+    }
+
     private static String findText(java.awt.Container c) {
         StringBuilder sb = new StringBuilder();
         for (java.awt.Component child : c.getComponents()) {

@@ -132,7 +132,7 @@ class VolumeIOCorruptFileTest {
             bad("mha consistent 4 channels", d -> write(d, "rgba.mha", ascii("ElementNumberOfChannels = 4\n" + MHA), u8(240)),
                     "'ElementNumberOfChannels'", "4 channels per voxel", "expected 1"),
             bad("mha contradicting channels", d -> write(d, "claims.mha", ascii("ElementNumberOfChannels = 3\n" + MHA), u8(60)),
-                    "contradict", "180 bytes", "holds 60", "one channel", "singleChannel()"),
+                    "contradict", "180 bytes", "holds 60", "one channel", "single-channel reading"),
             bad("mhd missing data file", d -> write(d, "gone.mhd", ascii(MHA.replace("LOCAL", "gone.raw"))),
                     "'ElementDataFile'", "'gone.raw' not found"),
             bad("mhd data file list", d -> write(d, "list.mhd", ascii(MHA.replace("LOCAL", "slice%03d.raw 1 3 1"))),

@@ -197,10 +197,10 @@ class VolumeIORealDataTest {
     @Test
     void teddybearContradictionIsReportedAndOneChannelReadingWorks() throws IOException {
         Path mhd = ORIGINAL.resolve("Teddybear.mhd");
-        VolumeFormatException e = assertThrows(VolumeFormatException.class, () -> VolumeIO.read(mhd));
+        ChannelCountMismatchException e = assertThrows(ChannelCountMismatchException.class, () -> VolumeIO.read(mhd));
         String msg = e.getMessage();
         for (String part : List.of("Teddybear.mhd", "Teddybear.raw", "ElementNumberOfChannels = 4", "4063232", "1015808",
-                "one channel", "ReadOptions.singleChannel()")) {
+                "one channel", "single-channel reading")) {
             assertTrue(msg.contains(part), "message lacks '" + part + "': " + msg);
         }
         assertEquals(mhd, e.file());
