@@ -37,7 +37,9 @@ public final class RawLayoutDialog {
         JComboBox<VoxelType> type = new JComboBox<>(VoxelType.values());
         type.setSelectedItem(guess.type());
         JComboBox<String> order = new JComboBox<>(new String[] {"little-endian", "big-endian"});
-        JSpinner header = new JSpinner(new SpinnerNumberModel(guess.headerBytes(), 0L, Math.max(0L, fileSize), 1L));
+        // Boxed Longs: with primitive longs Java picks the double constructor and the value comes back a Double.
+        JSpinner header = new JSpinner(new SpinnerNumberModel(Long.valueOf(guess.headerBytes()), Long.valueOf(0),
+                Long.valueOf(Math.max(0L, fileSize)), Long.valueOf(1)));
         JPanel p = new JPanel(new GridLayout(0, 2, 6, 4));
         p.add(new JLabel("File size"));
         p.add(new JLabel(fileSize + " bytes"));
@@ -60,7 +62,7 @@ public final class RawLayoutDialog {
         }
         ByteOrder bo = order.getSelectedIndex() == 0 ? ByteOrder.LITTLE_ENDIAN : ByteOrder.BIG_ENDIAN;
         return Optional.of(new RawLayout(new int[] {(Integer) x.getValue(), (Integer) y.getValue(),
-                (Integer) z.getValue()}, (VoxelType) type.getSelectedItem(), bo, (Long) header.getValue()));
+                (Integer) z.getValue()}, (VoxelType) type.getSelectedItem(), bo, ((Number) header.getValue()).longValue()));
     }
 
     private static JSpinner spinner(int value) {

@@ -201,6 +201,101 @@ class ApplicationTest {
         assertViewIsHeadlessRender("teddy bear read as one channel");
     }
 
+    @Test
+    void headerlessRawFileAsksForItsLayoutWithAGuessFromItsSize(@TempDir Path dir) throws Exception {
+        Path raw = dir.resolve("scan.raw"); // no dims in the name
+        byte[] voxels = new byte[64 * 64 * 16];
+        for (int i = 0; i < voxels.length; i++) {
+            voxels[i] = (byte) (i % 251);
+        }
+        Files.write(raw, voxels);
+        // openVolume shows the modal layout dialog before it returns, so call it without waiting for it
+        java.util.concurrent.atomic.AtomicReference<CompletableFuture<VolumeLoader.Loaded>> opened =
+                new java.util.concurrent.atomic.AtomicReference<>();
+        javax.swing.SwingUtilities.invokeLater(() -> opened.set(app.openVolume(raw)));
+        waitFor("the layout dialog", () -> GuiTestSupport.visibleDialog() != null);
+        JDialog dialog = onEdt(GuiTestSupport::visibleDialog);
+        int[] guessed = onEdt(() -> spinnerValues(dialog));
+        volvis.volume.VoxelType guessedType = onEdt(() -> comboValue(dialog, volvis.volume.VoxelType.class));
+        long bytes = (long) guessed[0] * guessed[1] * guessed[2] * guessedType.bytesPerVoxel();
+        assertEquals(voxels.length, bytes, "the guess fills the file exactly: " + java.util.Arrays.toString(guessed)
+                + " " + guessedType);
+        // the user corrects the guess to what the file really is, then confirms
+        runOnEdt(() -> {
+            setSpinners(dialog, 64, 64, 16);
+            setCombo(dialog, volvis.volume.VoxelType.UINT8);
+            findButton(dialog, "OK").doClick();
+        });
+        waitFor("openVolume to return", () -> opened.get() != null);
+        VolumeLoader.Loaded loaded = opened.get().get(GuiTestSupport.TIMEOUT_MS, TimeUnit.MILLISECONDS);
+        assertArrayEquals(new int[] {64, 64, 16}, loaded.volume().dims());
+        assertEquals(volvis.volume.VoxelType.UINT8, loaded.volume().type());
+        assertEquals(250, loaded.volume().max());
+        assertEquals(voxels[64 * 64 * 3 + 64 * 5 + 7] & 0xFF, loaded.volume().value(7, 5, 3));
+        assertViewIsHeadlessRender("raw file with a guessed layout");
+    }
+
+    private static <T> T comboValue(java.awt.Container c, Class<T> type) {
+        for (java.awt.Component child : c.getComponents()) {
+            if (child instanceof javax.swing.JComboBox<?> box && type.isInstance(box.getSelectedItem())) {
+                return type.cast(box.getSelectedItem());
+            }
+            if (child instanceof java.awt.Container inner) {
+                T found = comboValue(inner, type);
+                if (found != null) {
+                    return found;
+                }
+            }
+        }
+        return null;
+    }
+
+    private static void setCombo(java.awt.Container c, Object value) {
+        for (java.awt.Component child : c.getComponents()) {
+            if (child instanceof javax.swing.JComboBox<?> box && box.getSelectedItem() != null
+                    && box.getSelectedItem().getClass() == value.getClass()) {
+                box.setSelectedItem(value);
+            } else if (child instanceof java.awt.Container inner) {
+                setCombo(inner, value);
+            }
+        }
+    }
+
+    private static void setSpinners(java.awt.Container c, int... values) {
+        java.util.List<javax.swing.JSpinner> spinners = new java.util.ArrayList<>();
+        collectIntSpinners(c, spinners);
+        for (int i = 0; i < values.length; i++) {
+            spinners.get(i).setValue(values[i]);
+        }
+    }
+
+    private static void collectIntSpinners(java.awt.Container c, java.util.List<javax.swing.JSpinner> out) {
+        for (java.awt.Component child : c.getComponents()) {
+            if (child instanceof javax.swing.JSpinner sp && sp.getValue() instanceof Integer) {
+                out.add(sp);
+            } else if (child instanceof java.awt.Container inner) {
+                collectIntSpinners(inner, out);
+            }
+        }
+    }
+
+    /** The dialog's first three integer spinners: the guessed dims. */
+    private static int[] spinnerValues(java.awt.Container c) {
+        java.util.List<Integer> values = new java.util.ArrayList<>();
+        collectSpinners(c, values);
+        return new int[] {values.get(0), values.get(1), values.get(2)};
+    }
+
+    private static void collectSpinners(java.awt.Container c, java.util.List<Integer> out) {
+        for (java.awt.Component child : c.getComponents()) {
+            if (child instanceof javax.swing.JSpinner sp && sp.getValue() instanceof Integer v) {
+                out.add(v);
+            } else if (child instanceof java.awt.Container inner) {
+                collectSpinners(inner, out);
+            }
+        }
+    }
+
     private static javax.swing.AbstractButton findButton(java.awt.Container c, String label) {
         for (java.awt.Component child : c.getComponents()) {
             if (child instanceof javax.swing.AbstractButton b && label.equals(b.getText())) {
