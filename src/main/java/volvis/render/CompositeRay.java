@@ -3,7 +3,7 @@ package volvis.render;
 
 /** {@code composite}: the 1-D transfer function (with the step's opacity correction), shaded where shading is on. */
 final class CompositeRay extends CompositingRay {
-    private final VoxelSampler sampler;
+    private final VoxelCursor sampler;
     private final TransferTable table;
     private final Frame frame;
     private final boolean shading;
@@ -12,7 +12,7 @@ final class CompositeRay extends CompositingRay {
     CompositeRay(Frame frame) {
         super(frame);
         this.frame = frame;
-        this.sampler = frame.sampler;
+        this.sampler = frame.sampler.cursor();
         this.table = frame.transferTable;
         this.shading = frame.shader.enabled();
     }

@@ -16,7 +16,10 @@ import volvis.volume.Volume;
  * lies within the brick's [min, max]; Catmull-Rom's weights are negative in places (per axis their
  * absolute values sum to at most 1.25, so the positive ones to at most 1.477 in 3-D) and its value lies within
  * [min − 0.4766·(max − min), max + 0.4766·(max − min)], clamped to the volume's range like the sampler.
- * Each bound is widened by a rounding margin. Immutable and thread-safe.
+ * The cubic bounds are widened by a rounding margin; nearest and trilinear need none (nearest returns a
+ * voxel, and each trilinear lerp a + (b − a)·t, t in [0, 1], rounds to a value between a and b), which
+ * lets MIP skip a brick whose maximum equals the running maximum (e.g. air after the first air sample).
+ * Immutable and thread-safe.
  */
 final class EmptySpace {
     /** Catmull-Rom overshoot beyond the range of the voxels read, as a fraction of that range (0.4766, rounded up). */
@@ -71,7 +74,8 @@ final class EmptySpace {
         double[] lo = new double[b.count()];
         double[] hi = new double[b.count()];
         double overshoot = filter == Filter.TRICUBIC ? CUBIC_OVERSHOOT : 0;
-        double margin = 1e-9 * (1 + v.max());
+        boolean exact = filter == Filter.NEAREST || filter == Filter.TRILINEAR;
+        double margin = exact ? 0 : 1e-9 * (1 + v.max());
         for (int i = 0; i < lo.length; i++) {
             double range = b.max(i) - b.min(i);
             lo[i] = Math.max(b.min(i) - overshoot * range, v.min()) - margin;

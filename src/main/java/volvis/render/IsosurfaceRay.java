@@ -12,7 +12,7 @@ final class IsosurfaceRay implements RayFunction {
     static final double REFINE_TOLERANCE = 1e-4;
     static final int MAX_HALVINGS = 30;
 
-    private final VoxelSampler sampler;
+    private final VoxelCursor sampler;
     private final Frame frame;
     private final double iso;
     private final boolean refine;
@@ -23,7 +23,7 @@ final class IsosurfaceRay implements RayFunction {
 
     IsosurfaceRay(Frame frame) {
         this.frame = frame;
-        this.sampler = frame.sampler;
+        this.sampler = frame.sampler.cursor();
         this.iso = frame.scene.effectiveIsoValue(frame.volume);
         this.refine = frame.scene.iso().refine();
         this.color = frame.scene.iso().color();

@@ -8,7 +8,7 @@ package volvis.render;
  * correction in one colour, shaded where shading is on.
  */
 final class KnissRay extends CompositingRay {
-    private final VoxelSampler sampler;
+    private final VoxelCursor sampler;
     private final Frame frame;
     private final KnissSettings settings;
     private final double largestGradient;
@@ -18,7 +18,7 @@ final class KnissRay extends CompositingRay {
     KnissRay(Frame frame) {
         super(frame);
         this.frame = frame;
-        this.sampler = frame.sampler;
+        this.sampler = frame.sampler.cursor();
         this.settings = frame.scene.kniss();
         this.largestGradient = frame.largestGradient;
         this.reach = reach(settings);

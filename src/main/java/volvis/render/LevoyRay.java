@@ -7,7 +7,7 @@ package volvis.render;
  * keeps 0/0 out). Composited with the step's opacity correction in one colour, shaded where shading is on.
  */
 final class LevoyRay extends CompositingRay {
-    private final VoxelSampler sampler;
+    private final VoxelCursor sampler;
     private final Frame frame;
     private final double value;
     private final double radius;
@@ -22,7 +22,7 @@ final class LevoyRay extends CompositingRay {
     LevoyRay(Frame frame) {
         super(frame);
         this.frame = frame;
-        this.sampler = frame.sampler;
+        this.sampler = frame.sampler.cursor();
         LevoySettings s = frame.scene.levoy();
         this.value = s.value();
         this.radius = s.radius();

@@ -3,12 +3,15 @@ package volvis.render;
 
 /** {@code mip}: the largest sample value along the ray, mapped by the scene's mapping. */
 final class MipRay implements RayFunction {
-    private final VoxelSampler sampler;
+    private final VoxelCursor sampler;
+    /** No sample exceeds the volume's largest voxel (every filter stays within the volume's range). */
+    private final double ceiling;
     private final ValueColoring coloring;
     private final EmptySpace space;
 
     MipRay(Frame frame) {
-        this.sampler = frame.sampler;
+        this.sampler = frame.sampler.cursor();
+        this.ceiling = frame.volume.max();
         this.space = frame.emptySpace;
         this.coloring = new ValueColoring(frame);
     }
@@ -18,11 +21,14 @@ final class MipRay implements RayFunction {
         coloring.color(maximum(x0, y0, z0, dx, dy, dz, count), rgb);
     }
 
-    /** The largest of the count samples (count ≥ 1), skipping bricks whose values cannot exceed it. */
+    /**
+     * The largest of the count samples (count ≥ 1), skipping bricks and cells whose values cannot exceed it
+     * and stopping once it reaches the volume's largest voxel: all exact, the result is the same.
+     */
     double maximum(double x0, double y0, double z0, double dx, double dy, double dz, int count) {
         double max = Double.NEGATIVE_INFINITY;
         int k = 0;
-        while (k < count) {
+        while (k < count && max < ceiling) {
             int end = count;
             if (space != null) {
                 long span = space.span(x0 + k * dx, y0 + k * dy, z0 + k * dz, dx, dy, dz);
@@ -32,12 +38,8 @@ final class MipRay implements RayFunction {
                     continue;
                 }
             }
-            for (; k < end; k++) {
-                double v = sampler.sample(x0 + k * dx, y0 + k * dy, z0 + k * dz);
-                if (v > max) {
-                    max = v;
-                }
-            }
+            max = sampler.maximum(x0, y0, z0, dx, dy, dz, k, end, max);
+            k = end;
         }
         return max;
     }

@@ -30,6 +30,9 @@ final class VoxelSampler {
     private final int maxX;
     private final int maxY;
     private final int maxZ;
+    private final int lastX;
+    private final int lastY;
+    private final int lastZ;
 
     /** @param bricked the volume's voxels in bricks, for the trilinear and nearest paths (null: generic only) */
     VoxelSampler(Filter filter, Volume volume, BrickedVoxels bricked) {
@@ -48,6 +51,16 @@ final class VoxelSampler {
         this.maxX = volume.dimX() - 1;
         this.maxY = volume.dimY() - 1;
         this.maxZ = volume.dimZ() - 1;
+        this.lastX = Math.max(maxX - 1, 0);
+        this.lastY = Math.max(maxY - 1, 0);
+        this.lastZ = Math.max(maxZ - 1, 0);
+    }
+
+    /** A per-thread cursor over this sampler (same values; caches the current cell for the trilinear paths). */
+    VoxelCursor cursor() {
+        return kind == TRILINEAR_8 || kind == TRILINEAR_16
+                ? new VoxelCursor(this, bytes, shorts, xOffset, yOffset, zOffset, maxX, maxY, maxZ)
+                : new VoxelCursor(this);
     }
 
     /** Whether the scene's filter uses the bricked voxels. */
@@ -70,9 +83,10 @@ final class VoxelSampler {
         x = x < 0 ? 0 : (x > maxX ? maxX : x);
         y = y < 0 ? 0 : (y > maxY ? maxY : y);
         z = z < 0 ? 0 : (z > maxZ ? maxZ : z);
-        int x0 = (int) x;
-        int y0 = (int) y;
-        int z0 = (int) z;
+        // on the far face: fraction 1 of the last cell, as TrilinearSampler does (identical rounding)
+        int x0 = Math.min((int) x, lastX);
+        int y0 = Math.min((int) y, lastY);
+        int z0 = Math.min((int) z, lastZ);
         double fx = x - x0;
         double fy = y - y0;
         double fz = z - z0;
@@ -98,9 +112,10 @@ final class VoxelSampler {
         x = x < 0 ? 0 : (x > maxX ? maxX : x);
         y = y < 0 ? 0 : (y > maxY ? maxY : y);
         z = z < 0 ? 0 : (z > maxZ ? maxZ : z);
-        int x0 = (int) x;
-        int y0 = (int) y;
-        int z0 = (int) z;
+        // on the far face: fraction 1 of the last cell, as TrilinearSampler does (identical rounding)
+        int x0 = Math.min((int) x, lastX);
+        int y0 = Math.min((int) y, lastY);
+        int z0 = Math.min((int) z, lastZ);
         double fx = x - x0;
         double fy = y - y0;
         double fz = z - z0;

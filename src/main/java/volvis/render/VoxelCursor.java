@@ -1,0 +1,173 @@
+package volvis.render;
+
+/**
+ * One thread's view of the frame's {@link VoxelSampler}: for trilinear over 8- or 16-bit voxels it keeps
+ * the eight corner values of the last cell it read, so that consecutive samples in the same cell (about
+ * two at step 0.5 voxel) skip the addressing and the loads. The arithmetic is exactly that of
+ * {@link VoxelSampler} (same corners, same lerps in the same order), so every value is bit-identical.
+ * Other filters go straight to the shared sampler. Mutable: one per ray function, never shared.
+ */
+final class VoxelCursor {
+    private final VoxelSampler shared;
+    private final boolean cached;
+    private final byte[] bytes;
+    private final short[] shorts;
+    private final int[] xOffset;
+    private final int[] yOffset;
+    private final int[] zOffset;
+    private final int maxX;
+    private final int maxY;
+    private final int maxZ;
+    /** The last cell's lower corner per axis: a point on the far face lies at fraction 1 of it. */
+    private final int lastX;
+    private final int lastY;
+    private final int lastZ;
+    private int cellX = -1;
+    private int cellY = -1;
+    private int cellZ = -1;
+    private double v000;
+    private double v100;
+    private double v010;
+    private double v110;
+    private double v001;
+    private double v101;
+    private double v011;
+    private double v111;
+    /** The largest of the cached cell's eight corners: no trilinear value in the cell exceeds it. */
+    private double cellMax;
+
+    /** A pass-through cursor (filters without a cached path). */
+    VoxelCursor(VoxelSampler shared) {
+        this(shared, false, null, null, null, null, null, 0, 0, 0);
+    }
+
+    VoxelCursor(VoxelSampler shared, byte[] bytes, short[] shorts, int[] xOffset, int[] yOffset, int[] zOffset,
+                int maxX, int maxY, int maxZ) {
+        this(shared, true, bytes, shorts, xOffset, yOffset, zOffset, maxX, maxY, maxZ);
+    }
+
+    private VoxelCursor(VoxelSampler shared, boolean cached, byte[] bytes, short[] shorts, int[] xOffset,
+                        int[] yOffset, int[] zOffset, int maxX, int maxY, int maxZ) {
+        this.shared = shared;
+        this.cached = cached;
+        this.bytes = bytes;
+        this.shorts = shorts;
+        this.xOffset = xOffset;
+        this.yOffset = yOffset;
+        this.zOffset = zOffset;
+        this.maxX = maxX;
+        this.maxY = maxY;
+        this.maxZ = maxZ;
+        this.lastX = Math.max(maxX - 1, 0);
+        this.lastY = Math.max(maxY - 1, 0);
+        this.lastZ = Math.max(maxZ - 1, 0);
+    }
+
+    /** The value at voxel coordinates (x, y, z), exactly as {@link VoxelSampler#sample} returns it. */
+    double sample(double x, double y, double z) {
+        if (!cached) {
+            return shared.sample(x, y, z);
+        }
+        x = x < 0 ? 0 : (x > maxX ? maxX : x);
+        y = y < 0 ? 0 : (y > maxY ? maxY : y);
+        z = z < 0 ? 0 : (z > maxZ ? maxZ : z);
+        int x0 = Math.min((int) x, lastX);
+        int y0 = Math.min((int) y, lastY);
+        int z0 = Math.min((int) z, lastZ);
+        if (x0 != cellX || y0 != cellY || z0 != cellZ) {
+            load(x0, y0, z0);
+        }
+        return interpolate(x - x0, y - y0, z - z0);
+    }
+
+    /**
+     * MIP over samples k = from … to − 1 at (x0, y0, z0) + k·(dx, dy, dz): the largest of {@code max} and
+     * their values. A sample whose cell's corners are all ≤ the running maximum is not interpolated: a
+     * trilinear value never exceeds its largest corner (each lerp a + (b − a)·t with t in [0, 1) rounds
+     * to a value between a and b), so it could not raise the maximum and the result is identical.
+     */
+    double maximum(double x0, double y0, double z0, double dx, double dy, double dz, int from, int to, double max) {
+        if (!cached) {
+            for (int k = from; k < to; k++) {
+                double v = shared.sample(x0 + k * dx, y0 + k * dy, z0 + k * dz);
+                if (v > max) {
+                    max = v;
+                }
+            }
+            return max;
+        }
+        for (int k = from; k < to; k++) {
+            double x = x0 + k * dx;
+            double y = y0 + k * dy;
+            double z = z0 + k * dz;
+            x = x < 0 ? 0 : (x > maxX ? maxX : x);
+            y = y < 0 ? 0 : (y > maxY ? maxY : y);
+            z = z < 0 ? 0 : (z > maxZ ? maxZ : z);
+            int ix = Math.min((int) x, lastX);
+            int iy = Math.min((int) y, lastY);
+            int iz = Math.min((int) z, lastZ);
+            if (ix != cellX || iy != cellY || iz != cellZ) {
+                load(ix, iy, iz);
+            }
+            if (cellMax <= max) {
+                continue;
+            }
+            double v = interpolate(x - ix, y - iy, z - iz);
+            if (v > max) {
+                max = v;
+            }
+        }
+        return max;
+    }
+
+    private double interpolate(double fx, double fy, double fz) {
+        double c00 = lerp(v000, v100, fx);
+        double c10 = lerp(v010, v110, fx);
+        double c01 = lerp(v001, v101, fx);
+        double c11 = lerp(v011, v111, fx);
+        return lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz);
+    }
+
+    private void load(int x0, int y0, int z0) {
+        cellX = x0;
+        cellY = y0;
+        cellZ = z0;
+        int ax = xOffset[x0];
+        int bx = xOffset[x0 < maxX ? x0 + 1 : x0];
+        int ay = yOffset[y0];
+        int by = yOffset[y0 < maxY ? y0 + 1 : y0];
+        int az = zOffset[z0];
+        int bz = zOffset[z0 < maxZ ? z0 + 1 : z0];
+        int i00 = ay + az;
+        int i10 = by + az;
+        int i01 = ay + bz;
+        int i11 = by + bz;
+        if (bytes != null) {
+            byte[] v = bytes;
+            v000 = v[i00 + ax] & 0xFF;
+            v100 = v[i00 + bx] & 0xFF;
+            v010 = v[i10 + ax] & 0xFF;
+            v110 = v[i10 + bx] & 0xFF;
+            v001 = v[i01 + ax] & 0xFF;
+            v101 = v[i01 + bx] & 0xFF;
+            v011 = v[i11 + ax] & 0xFF;
+            v111 = v[i11 + bx] & 0xFF;
+        } else {
+            short[] v = shorts;
+            v000 = v[i00 + ax] & 0xFFFF;
+            v100 = v[i00 + bx] & 0xFFFF;
+            v010 = v[i10 + ax] & 0xFFFF;
+            v110 = v[i10 + bx] & 0xFFFF;
+            v001 = v[i01 + ax] & 0xFFFF;
+            v101 = v[i01 + bx] & 0xFFFF;
+            v011 = v[i11 + ax] & 0xFFFF;
+            v111 = v[i11 + bx] & 0xFFFF;
+        }
+        cellMax = Math.max(Math.max(Math.max(v000, v100), Math.max(v010, v110)),
+                Math.max(Math.max(v001, v101), Math.max(v011, v111)));
+    }
+
+    private static double lerp(double a, double b, double t) {
+        return a + (b - a) * t;
+    }
+}
