@@ -20,7 +20,7 @@ import javax.swing.JSplitPane;
 import javax.swing.JTabbedPane;
 import javax.swing.SwingUtilities;
 import javax.swing.WindowConstants;
-import volvis.render.Mode;
+import volvis.render.RaycastRenderer;
 import volvis.render.Scene;
 import volvis.render.SceneIO;
 import volvis.volume.RawLayout;
@@ -289,7 +289,8 @@ public final class VolVisApplication {
         }
         Scene s = st.scene();
         Volume v = st.spacedVolume();
-        if (needsGradients(s) && !v.hasGradients()) {
+        // precompute only what the renderer will read: huge volumes get their gradients per sample instead
+        if (RaycastRenderer.usesStoredGradients(s, v) && !v.hasGradients()) {
             status.setText("Computing gradients…");
             busy(true);
             CompletableFuture.runAsync(v::gradients).whenComplete((r, e) -> SwingUtilities.invokeLater(() -> {
@@ -301,11 +302,6 @@ public final class VolVisApplication {
             return;
         }
         worker.request(v, s, interactive.options(dragging), dragging);
-    }
-
-    static boolean needsGradients(Scene s) {
-        return s.mode() == Mode.LEVOY || s.mode() == Mode.KNISS
-                || (s.shading().enabled() && (s.mode() == Mode.COMPOSITE || s.mode() == Mode.ISOSURFACE));
     }
 
     private void frameDone(Frame f) {

@@ -169,15 +169,16 @@ public final class RaycastRenderer {
         skipping = on;
     }
 
-    /**
-     * Stored gradients (12 bytes a voxel) while they fit a quarter of the heap or exist already, else computed
-     * per sample from the voxels; with G (the largest |g|) where {@code needLargest}. Cached per spaced volume.
-     */
     /** The last classified empty-space table (for tests), or null. */
     EmptySpace spaceForTests() {
         SpaceCache c = spaceCache;
         return c == null ? null : c.space;
     }
+
+    /**
+     * Stored gradients (12 bytes a voxel) while they fit a quarter of the heap or exist already, else computed
+     * per sample from the voxels; with G (the largest |g|) where {@code needLargest}. Cached per spaced volume.
+     */
 
     private GradientCache gradients(Volume spaced, boolean needLargest) {
         GradientCache c = gradientCache;
@@ -198,6 +199,15 @@ public final class RaycastRenderer {
         c = new GradientCache(spaced, source, largest);
         gradientCache = c;
         return c;
+    }
+
+    /**
+     * Whether rendering {@code scene} on {@code spacedVolume} (the volume with the scene's spacing) reads the
+     * volume's stored gradients ({@link Volume#gradients()}), so that a caller may compute them ahead, off
+     * its event thread; false when the scene needs no gradients or they would be computed per sample.
+     */
+    public static boolean usesStoredGradients(Scene scene, Volume spacedVolume) {
+        return Frame.needsGradients(scene) && storesGradients(spacedVolume);
     }
 
     static boolean storesGradients(Volume v) {
