@@ -12,14 +12,18 @@ final class CompositeRay extends CompositingRay {
     CompositeRay(Frame frame) {
         super(frame);
         this.frame = frame;
-        this.sampler = frame.sampler.cursor();
+        this.sampler = frame.sampler.cursor().classifiedBy(frame.transferTable);
         this.table = frame.transferTable;
         this.shading = frame.shader.enabled();
     }
 
     @Override
     boolean classify(double x, double y, double z, double[] rgba) {
-        table.lookup(sampler.sample(x, y, z), rgba);
+        double v = sampler.sampleVisible(x, y, z);
+        if (v != v) {
+            return false; // a cell where the transfer function is transparent throughout
+        }
+        table.lookup(v, rgba);
         if (!(rgba[3] > 0)) {
             return false;
         }

@@ -35,6 +35,10 @@ final class VoxelCursor {
     private double v111;
     /** The largest of the cached cell's eight corners: no trilinear value in the cell exceeds it. */
     private double cellMax;
+    /** For {@link #sampleVisible}: the composite table, when tabulated (its range test is cheap); else null. */
+    private TransferTable classifier;
+    /** Whether the classifier gives α' = 0 on the cached cell's whole corner range. */
+    private boolean cellTransparent;
 
     /** A pass-through cursor (filters without a cached path). */
     VoxelCursor(VoxelSampler shared) {
@@ -61,6 +65,37 @@ final class VoxelCursor {
         this.lastX = Math.max(maxX - 1, 0);
         this.lastY = Math.max(maxY - 1, 0);
         this.lastZ = Math.max(maxZ - 1, 0);
+    }
+
+    /**
+     * Makes {@link #sampleVisible} skip cells on which {@code table} is transparent throughout (only for a
+     * tabulated table, whose range test is two lookups). Returns this cursor.
+     */
+    VoxelCursor classifiedBy(TransferTable table) {
+        this.classifier = cached && table != null && table.tabulated() ? table : null;
+        this.cellX = -1; // recompute the cached cell's flag
+        return this;
+    }
+
+    /**
+     * As {@link #sample}, but NaN instead of the value when the classifier gives α' = 0 for every value the
+     * sample's cell can take (its corners' [min, max]: trilinear values lie within them): the caller
+     * skips such a sample, exactly as it skips a value whose α' is 0, so the image is the same.
+     */
+    double sampleVisible(double x, double y, double z) {
+        if (classifier == null) {
+            return sample(x, y, z);
+        }
+        x = x < 0 ? 0 : (x > maxX ? maxX : x);
+        y = y < 0 ? 0 : (y > maxY ? maxY : y);
+        z = z < 0 ? 0 : (z > maxZ ? maxZ : z);
+        int x0 = Math.min((int) x, lastX);
+        int y0 = Math.min((int) y, lastY);
+        int z0 = Math.min((int) z, lastZ);
+        if (x0 != cellX || y0 != cellY || z0 != cellZ) {
+            load(x0, y0, z0);
+        }
+        return cellTransparent ? Double.NaN : interpolate(x - x0, y - y0, z - z0);
     }
 
     /** The value at voxel coordinates (x, y, z), exactly as {@link VoxelSampler#sample} returns it. */
@@ -165,6 +200,11 @@ final class VoxelCursor {
         }
         cellMax = Math.max(Math.max(Math.max(v000, v100), Math.max(v010, v110)),
                 Math.max(Math.max(v001, v101), Math.max(v011, v111)));
+        if (classifier != null) {
+            double cellMin = Math.min(Math.min(Math.min(v000, v100), Math.min(v010, v110)),
+                    Math.min(Math.min(v001, v101), Math.min(v011, v111)));
+            cellTransparent = classifier.transparent(cellMin, cellMax);
+        }
     }
 
     private static double lerp(double a, double b, double t) {
