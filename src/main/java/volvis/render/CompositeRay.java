@@ -3,7 +3,7 @@ package volvis.render;
 
 /** {@code composite}: the 1-D transfer function (with the step's opacity correction), shaded where shading is on. */
 final class CompositeRay extends CompositingRay {
-    private final VoxelSampler sampler;
+    private final VoxelCursor sampler;
     private final TransferTable table;
     private final Frame frame;
     private final boolean shading;
@@ -12,14 +12,18 @@ final class CompositeRay extends CompositingRay {
     CompositeRay(Frame frame) {
         super(frame);
         this.frame = frame;
-        this.sampler = frame.sampler;
+        this.sampler = frame.sampler.cursor().classifiedBy(frame.transferTable);
         this.table = frame.transferTable;
         this.shading = frame.shader.enabled();
     }
 
     @Override
     boolean classify(double x, double y, double z, double[] rgba) {
-        table.lookup(sampler.sample(x, y, z), rgba);
+        double v = sampler.sampleVisible(x, y, z);
+        if (v != v) {
+            return false; // a cell where the transfer function is transparent throughout
+        }
+        table.lookup(v, rgba);
         if (!(rgba[3] > 0)) {
             return false;
         }
