@@ -50,7 +50,9 @@ public final class RaycasterPanel extends JPanel implements ViewerState.Listener
     private final JRadioButton mappedTf = new JRadioButton("transfer function");
     private final JCheckBox interactiveOn = new JCheckBox("interactive frames while dragging", true);
     private final JSpinner stepMultiplier = spinner(2, 1, 16, 0.5);
-    private final JSpinner blockSize = new JSpinner(new SpinnerNumberModel(2, 1, 16, 1));
+    private final JSpinner blockSize = new JSpinner(new SpinnerNumberModel(3, 1, 16, 1));
+    private final JCheckBox adaptive = new JCheckBox("adapt block to target", true);
+    private final JSpinner targetMillis = spinner(InteractiveSettings.DEFAULT_TARGET_MILLIS, 5, 1000, 5);
     private final JLabel timing = new JLabel("-");
     private boolean updating;
 
@@ -75,7 +77,8 @@ public final class RaycasterPanel extends JPanel implements ViewerState.Listener
         section(row++, "Slicer / MIP / LMIP", grid(new JLabel("mapping"), gray, new JLabel(""), mappedTf,
                 new JLabel("LMIP threshold"), lmipThreshold));
         section(row++, "Interaction", grid(new JLabel(""), interactiveOn, new JLabel("step ×"), stepMultiplier,
-                new JLabel("block k×k"), blockSize, new JLabel("last frame"), timing));
+                new JLabel("block k×k"), blockSize, new JLabel(""), adaptive, new JLabel("target ms"), targetMillis,
+                new JLabel("last frame"), timing));
         GridBagConstraints filler = new GridBagConstraints();
         filler.gridy = row;
         filler.weighty = 1;
@@ -115,6 +118,11 @@ public final class RaycasterPanel extends JPanel implements ViewerState.Listener
         interactiveOn.addActionListener(e -> interactive.setEnabled(interactiveOn.isSelected()));
         stepMultiplier.addChangeListener(e -> interactive.setStepMultiplier(number(stepMultiplier)));
         blockSize.addChangeListener(e -> interactive.setBlockSize((Integer) blockSize.getValue()));
+        adaptive.addActionListener(e -> {
+            interactive.setAdaptive(adaptive.isSelected());
+            targetMillis.setEnabled(adaptive.isSelected());
+        });
+        targetMillis.addChangeListener(e -> interactive.setTargetMillis(number(targetMillis)));
     }
 
     /** Selects a mode as the radio button would. */
@@ -122,11 +130,12 @@ public final class RaycasterPanel extends JPanel implements ViewerState.Listener
         modes.get(m).doClick();
     }
 
-    /** Shows the time of the last frame. */
+    /** Shows the time of the last frame and lets the interactive settings adapt to it. */
     public void showTiming(Frame f) {
+        interactive.frameDone(f);
         double fps = f.millis() > 0 ? 1000.0 / f.millis() : Double.POSITIVE_INFINITY;
         timing.setText(String.format(Locale.ROOT, "%d ms (%.1f fps)%s", f.millis(), fps,
-                f.interactive() ? ", interactive" : ""));
+                f.interactive() ? ", interactive " + f.options().blockSize() + "×" + f.options().blockSize() : ""));
     }
 
     private void editShading() {
