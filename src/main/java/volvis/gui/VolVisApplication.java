@@ -265,6 +265,31 @@ public final class VolVisApplication {
         }
     }
 
+    /**
+     * Renders the scene shown at {@code width × height} (same framing) off the event thread and writes it as a
+     * PNG; failures are reported in a dialog. The future completes when the file is written.
+     */
+    public CompletableFuture<Void> exportImage(Path p, int width, int height) {
+        Scene big = ImageExport.resized(state.scene(), width, height);
+        Volume v = state.spacedVolume();
+        busy(true);
+        return CompletableFuture.runAsync(() -> {
+            try {
+                int[] argb = new volvis.render.RaycastRenderer(v).render(big, volvis.render.RenderOptions.full());
+                ImageExport.writePng(argb, big.width(), big.height(), p);
+                SwingUtilities.invokeLater(() -> status.setText("Exported " + p));
+            } catch (java.io.IOException e) {
+                SwingUtilities.invokeLater(() -> showError("Export failed: " + VolumeLoader.message(e)));
+                throw new java.io.UncheckedIOException(e);
+            } catch (RuntimeException e) {
+                SwingUtilities.invokeLater(() -> showError("Export failed: " + VolumeLoader.message(e)));
+                throw e;
+            } finally {
+                SwingUtilities.invokeLater(() -> busy(false));
+            }
+        });
+    }
+
     void chooseExport() {
         if (!state.hasVolume()) {
             return;
@@ -278,21 +303,7 @@ public final class VolVisApplication {
         if (fc.showSaveDialog(frame) != JFileChooser.APPROVE_OPTION) {
             return;
         }
-        Path p = withExtension(fc.getSelectedFile().toPath(), ".png");
-        Scene big = ImageExport.resized(s, size.get()[0], size.get()[1]);
-        Volume v = state.spacedVolume();
-        busy(true);
-        CompletableFuture.runAsync(() -> {
-            try {
-                int[] argb = new volvis.render.RaycastRenderer(v).render(big, volvis.render.RenderOptions.full());
-                ImageExport.writePng(argb, big.width(), big.height(), p);
-                SwingUtilities.invokeLater(() -> status.setText("Exported " + p));
-            } catch (java.io.IOException | RuntimeException e) {
-                SwingUtilities.invokeLater(() -> showError("Export failed: " + VolumeLoader.message(e)));
-            } finally {
-                SwingUtilities.invokeLater(() -> busy(false));
-            }
-        });
+        exportImage(withExtension(fc.getSelectedFile().toPath(), ".png"), size.get()[0], size.get()[1]);
     }
 
     void quit() {

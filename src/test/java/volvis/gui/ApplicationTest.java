@@ -151,6 +151,25 @@ class ApplicationTest {
     }
 
     @Test
+    void exportRendersTheSceneShownAtALargerSize(@TempDir Path dir) throws Exception {
+        runOnEdt(() -> app.raycasterPanel().selectMode(Mode.MIP));
+        Frame f = awaitCurrentFrame(app);
+        Path png = dir.resolve("big.png");
+        CompletableFuture<Void> export = onEdt(() -> app.exportImage(png, 2 * f.width(), 2 * f.height()));
+        export.get(GuiTestSupport.TIMEOUT_MS, TimeUnit.MILLISECONDS);
+        java.awt.image.BufferedImage image = javax.imageio.ImageIO.read(png.toFile());
+        assertEquals(2 * f.width(), image.getWidth());
+        assertEquals(2 * f.height(), image.getHeight());
+        Scene big = f.scene().toBuilder().image(2 * f.width(), 2 * f.height()).build();
+        Volume v = onEdt(() -> app.state().spacedVolume());
+        int[] expected = new RaycastRenderer(v).render(big, RenderOptions.full());
+        int[] written = image.getRGB(0, 0, image.getWidth(), image.getHeight(), null, 0, image.getWidth());
+        for (int i = 0; i < expected.length; i++) {
+            assertEquals(expected[i] & 0xFFFFFF, written[i] & 0xFFFFFF, "pixel " + i + " of the exported PNG");
+        }
+    }
+
+    @Test
     void openedSceneKeepsItsImageSize(@TempDir Path dir) throws Exception {
         Path file = dir.resolve("wide.json");
         Files.writeString(file, "{\"volume\": \"" + DATASET.toAbsolutePath().toString().replace("\\", "/")
