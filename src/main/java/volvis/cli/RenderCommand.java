@@ -10,6 +10,7 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
 import org.apache.commons.math3.stat.descriptive.DescriptiveStatistics;
+import volvis.render.ImageFiles;
 import volvis.render.RaycastRenderer;
 import volvis.render.RenderOptions;
 import volvis.render.Scene;

@@ -2,11 +2,7 @@ package volvis.gui;
 
 import java.awt.Component;
 import java.awt.GridLayout;
-import java.awt.image.BufferedImage;
-import java.io.IOException;
-import java.nio.file.Path;
 import java.util.Optional;
-import javax.imageio.ImageIO;
 import javax.swing.JLabel;
 import javax.swing.JOptionPane;
 import javax.swing.JPanel;
@@ -38,14 +34,5 @@ public final class ImageExport {
     /** The scene at another image size: the same framing (pixel size scales with the shorter side). */
     public static Scene resized(Scene s, int width, int height) {
         return s.toBuilder().image(width, height).build();
-    }
-
-    /** Writes ARGB pixels as an RGB PNG. */
-    public static void writePng(int[] argb, int width, int height, Path file) throws IOException {
-        BufferedImage img = new BufferedImage(width, height, BufferedImage.TYPE_INT_RGB);
-        img.setRGB(0, 0, width, height, argb, 0, width);
-        if (!ImageIO.write(img, "png", file.toFile())) {
-            throw new IOException(file + ": no PNG writer available");
-        }
     }
 }

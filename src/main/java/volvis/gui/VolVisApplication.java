@@ -276,7 +276,7 @@ public final class VolVisApplication {
         return CompletableFuture.runAsync(() -> {
             try {
                 int[] argb = new volvis.render.RaycastRenderer(v).render(big, volvis.render.RenderOptions.full());
-                ImageExport.writePng(argb, big.width(), big.height(), p);
+                volvis.render.ImageFiles.writePng(argb, big.width(), big.height(), p);
                 SwingUtilities.invokeLater(() -> status.setText("Exported " + p));
             } catch (java.io.IOException e) {
                 SwingUtilities.invokeLater(() -> showError("Export failed: " + VolumeLoader.message(e)));

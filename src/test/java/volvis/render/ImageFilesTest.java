@@ -1,4 +1,4 @@
-package volvis.cli;
+package volvis.render;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;

@@ -1,4 +1,4 @@
-package volvis.cli;
+package volvis.render;
 
 import java.awt.image.BufferedImage;
 import java.io.BufferedOutputStream;
@@ -8,12 +8,15 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import javax.imageio.ImageIO;
 
-/** Writes the renderer's ARGB frames as 8-bit RGB PNG files (alpha dropped: a frame is opaque over its background). */
-final class ImageFiles {
+/**
+ * Writes the renderer's ARGB frames as 8-bit RGB PNG files (SCENE.md's output; alpha dropped: a frame is
+ * opaque over its background). Shared by the command line and the application's export.
+ */
+public final class ImageFiles {
     private ImageFiles() {
     }
 
-    static void writePng(int[] argb, int width, int height, Path file) throws IOException {
+    public static void writePng(int[] argb, int width, int height, Path file) throws IOException {
         if (width < 1 || height < 1 || (long) width * height != argb.length) {
             throw new IllegalArgumentException("a " + width + "x" + height + " image needs " + (long) width * height
                     + " pixels, got " + argb.length);
