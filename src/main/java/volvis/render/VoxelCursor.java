@@ -177,27 +177,14 @@ final class VoxelCursor {
         int i10 = by + az;
         int i01 = ay + bz;
         int i11 = by + bz;
-        if (bytes != null) {
-            byte[] v = bytes;
-            v000 = v[i00 + ax] & 0xFF;
-            v100 = v[i00 + bx] & 0xFF;
-            v010 = v[i10 + ax] & 0xFF;
-            v110 = v[i10 + bx] & 0xFF;
-            v001 = v[i01 + ax] & 0xFF;
-            v101 = v[i01 + bx] & 0xFF;
-            v011 = v[i11 + ax] & 0xFF;
-            v111 = v[i11 + bx] & 0xFF;
-        } else {
-            short[] v = shorts;
-            v000 = v[i00 + ax] & 0xFFFF;
-            v100 = v[i00 + bx] & 0xFFFF;
-            v010 = v[i10 + ax] & 0xFFFF;
-            v110 = v[i10 + bx] & 0xFFFF;
-            v001 = v[i01 + ax] & 0xFFFF;
-            v101 = v[i01 + bx] & 0xFFFF;
-            v011 = v[i11 + ax] & 0xFFFF;
-            v111 = v[i11 + bx] & 0xFFFF;
-        }
+        v000 = voxel(i00 + ax);
+        v100 = voxel(i00 + bx);
+        v010 = voxel(i10 + ax);
+        v110 = voxel(i10 + bx);
+        v001 = voxel(i01 + ax);
+        v101 = voxel(i01 + bx);
+        v011 = voxel(i11 + ax);
+        v111 = voxel(i11 + bx);
         cellMax = Math.max(Math.max(Math.max(v000, v100), Math.max(v010, v110)),
                 Math.max(Math.max(v001, v101), Math.max(v011, v111)));
         if (classifier != null) {
@@ -205,6 +192,11 @@ final class VoxelCursor {
                     Math.min(Math.min(v001, v101), Math.min(v011, v111)));
             cellTransparent = classifier.transparent(cellMin, cellMax);
         }
+    }
+
+    /** The unsigned voxel at a bricked index (the test is on a final field: perfectly predicted). */
+    private int voxel(int i) {
+        return bytes != null ? bytes[i] & 0xFF : shorts[i] & 0xFFFF;
     }
 
     private static double lerp(double a, double b, double t) {

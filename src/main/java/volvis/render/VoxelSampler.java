@@ -15,10 +15,8 @@ import volvis.volume.Volume;
  */
 final class VoxelSampler {
     private static final int GENERIC = 0;
-    private static final int TRILINEAR_8 = 1;
-    private static final int TRILINEAR_16 = 2;
-    private static final int NEAREST_8 = 3;
-    private static final int NEAREST_16 = 4;
+    private static final int FAST_TRILINEAR = 1;
+    private static final int FAST_NEAREST = 2;
 
     private final Sampler sampler;
     private final int kind;
@@ -42,10 +40,9 @@ final class VoxelSampler {
         this.xOffset = bricked == null ? null : bricked.xOffsets();
         this.yOffset = bricked == null ? null : bricked.yOffsets();
         this.zOffset = bricked == null ? null : bricked.zOffsets();
-        boolean eight = bytes != null;
         this.kind = bricked == null ? GENERIC : switch (filter) {
-            case TRILINEAR -> eight ? TRILINEAR_8 : TRILINEAR_16;
-            case NEAREST -> eight ? NEAREST_8 : NEAREST_16;
+            case TRILINEAR -> FAST_TRILINEAR;
+            case NEAREST -> FAST_NEAREST;
             default -> GENERIC;
         };
         this.maxX = volume.dimX() - 1;
@@ -58,7 +55,7 @@ final class VoxelSampler {
 
     /** A per-thread cursor over this sampler (same values; caches the current cell for the trilinear paths). */
     VoxelCursor cursor() {
-        return kind == TRILINEAR_8 || kind == TRILINEAR_16
+        return kind == FAST_TRILINEAR
                 ? new VoxelCursor(this, bytes, shorts, xOffset, yOffset, zOffset, maxX, maxY, maxZ)
                 : new VoxelCursor(this);
     }
@@ -71,15 +68,13 @@ final class VoxelSampler {
     /** The value at voxel coordinates (x, y, z), as the scene's filter defines it. */
     double sample(double x, double y, double z) {
         return switch (kind) {
-            case TRILINEAR_8 -> trilinear8(x, y, z);
-            case TRILINEAR_16 -> trilinear16(x, y, z);
-            case NEAREST_8 -> bytes[nearest(x, y, z)] & 0xFF;
-            case NEAREST_16 -> shorts[nearest(x, y, z)] & 0xFFFF;
+            case FAST_TRILINEAR -> trilinear(x, y, z);
+            case FAST_NEAREST -> voxel(nearest(x, y, z));
             default -> sampler.sample(x, y, z);
         };
     }
 
-    private double trilinear8(double x, double y, double z) {
+    private double trilinear(double x, double y, double z) {
         x = x < 0 ? 0 : (x > maxX ? maxX : x);
         y = y < 0 ? 0 : (y > maxY ? maxY : y);
         z = z < 0 ? 0 : (z > maxZ ? maxZ : z);
@@ -96,45 +91,20 @@ final class VoxelSampler {
         int by = yOffset[y0 < maxY ? y0 + 1 : y0];
         int az = zOffset[z0];
         int bz = zOffset[z0 < maxZ ? z0 + 1 : z0];
-        byte[] v = bytes;
         int i00 = ay + az;
         int i10 = by + az;
         int i01 = ay + bz;
         int i11 = by + bz;
-        double c00 = lerp(v[i00 + ax] & 0xFF, v[i00 + bx] & 0xFF, fx);
-        double c10 = lerp(v[i10 + ax] & 0xFF, v[i10 + bx] & 0xFF, fx);
-        double c01 = lerp(v[i01 + ax] & 0xFF, v[i01 + bx] & 0xFF, fx);
-        double c11 = lerp(v[i11 + ax] & 0xFF, v[i11 + bx] & 0xFF, fx);
+        double c00 = lerp(voxel(i00 + ax), voxel(i00 + bx), fx);
+        double c10 = lerp(voxel(i10 + ax), voxel(i10 + bx), fx);
+        double c01 = lerp(voxel(i01 + ax), voxel(i01 + bx), fx);
+        double c11 = lerp(voxel(i11 + ax), voxel(i11 + bx), fx);
         return lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz);
     }
 
-    private double trilinear16(double x, double y, double z) {
-        x = x < 0 ? 0 : (x > maxX ? maxX : x);
-        y = y < 0 ? 0 : (y > maxY ? maxY : y);
-        z = z < 0 ? 0 : (z > maxZ ? maxZ : z);
-        // on the far face: fraction 1 of the last cell, as TrilinearSampler does (identical rounding)
-        int x0 = Math.min((int) x, lastX);
-        int y0 = Math.min((int) y, lastY);
-        int z0 = Math.min((int) z, lastZ);
-        double fx = x - x0;
-        double fy = y - y0;
-        double fz = z - z0;
-        int ax = xOffset[x0];
-        int bx = xOffset[x0 < maxX ? x0 + 1 : x0];
-        int ay = yOffset[y0];
-        int by = yOffset[y0 < maxY ? y0 + 1 : y0];
-        int az = zOffset[z0];
-        int bz = zOffset[z0 < maxZ ? z0 + 1 : z0];
-        short[] v = shorts;
-        int i00 = ay + az;
-        int i10 = by + az;
-        int i01 = ay + bz;
-        int i11 = by + bz;
-        double c00 = lerp(v[i00 + ax] & 0xFFFF, v[i00 + bx] & 0xFFFF, fx);
-        double c10 = lerp(v[i10 + ax] & 0xFFFF, v[i10 + bx] & 0xFFFF, fx);
-        double c01 = lerp(v[i01 + ax] & 0xFFFF, v[i01 + bx] & 0xFFFF, fx);
-        double c11 = lerp(v[i11 + ax] & 0xFFFF, v[i11 + bx] & 0xFFFF, fx);
-        return lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz);
+    /** The unsigned voxel at a bricked index (the test is on a final field: perfectly predicted). */
+    private int voxel(int i) {
+        return bytes != null ? bytes[i] & 0xFF : shorts[i] & 0xFFFF;
     }
 
     /** The bricked index of the nearest voxel, floor(x + 0.5) per axis, clamp-to-edge. */
