@@ -46,37 +46,21 @@ public final class GradientVolume {
         int nx = v.dimX();
         int ny = v.dimY();
         int nz = v.dimZ();
-        int strideZ = nx * ny;
-        byte[] bytes = v.rawBytes();
-        short[] shorts = v.rawShorts();
-        // Per axis: 1/(2h) between interior neighbours, 1/h for the one-sided border difference.
-        double[] centre = {0.5 / v.spacing(0), 0.5 / v.spacing(1), 0.5 / v.spacing(2)};
-        double[] border = {1 / v.spacing(0), 1 / v.spacing(1), 1 / v.spacing(2)};
+        // The differences themselves are defined once, in OnTheFlyGradients; here they are stored as floats.
+        OnTheFlyGradients differences = new OnTheFlyGradients(v);
         float[] g = new float[3 * v.voxelCount()];
         float[] sliceMax = new float[nz];
         IntStream.range(0, nz).parallel().forEach(z -> {
-            // Along an axis with one voxel lo == hi, so the difference (and the gradient) is 0.
-            int zLo = z > 0 ? -strideZ : 0;
-            int zHi = z < nz - 1 ? strideZ : 0;
-            double zScale = z > 0 && z < nz - 1 ? centre[2] : border[2];
+            double[] d = new double[3];
             float localMax = 0;
             for (int y = 0; y < ny; y++) {
-                int yLo = y > 0 ? -nx : 0;
-                int yHi = y < ny - 1 ? nx : 0;
-                double yScale = y > 0 && y < ny - 1 ? centre[1] : border[1];
-                int row = nx * y + strideZ * z;
                 for (int x = 0; x < nx; x++) {
-                    int i = row + x;
-                    int xLo = x > 0 ? -1 : 0;
-                    int xHi = x < nx - 1 ? 1 : 0;
-                    double xScale = x > 0 && x < nx - 1 ? centre[0] : border[0];
-                    float gx = (float) ((value(bytes, shorts, i + xHi) - value(bytes, shorts, i + xLo)) * xScale);
-                    float gy = (float) ((value(bytes, shorts, i + yHi) - value(bytes, shorts, i + yLo)) * yScale);
-                    float gz = (float) ((value(bytes, shorts, i + zHi) - value(bytes, shorts, i + zLo)) * zScale);
-                    g[3 * i] = gx;
-                    g[3 * i + 1] = gy;
-                    g[3 * i + 2] = gz;
-                    localMax = Math.max(localMax, length(gx, gy, gz));
+                    differences.voxelGradient(x, y, z, d);
+                    int o = 3 * v.index(x, y, z);
+                    g[o] = (float) d[0];
+                    g[o + 1] = (float) d[1];
+                    g[o + 2] = (float) d[2];
+                    localMax = Math.max(localMax, length(g[o], g[o + 1], g[o + 2]));
                 }
             }
             sliceMax[z] = localMax;
@@ -86,10 +70,6 @@ public final class GradientVolume {
             max = Math.max(max, m);
         }
         return new GradientVolume(nx, ny, nz, g, max);
-    }
-
-    private static int value(byte[] bytes, short[] shorts, int i) {
-        return bytes != null ? bytes[i] & 0xFF : shorts[i] & 0xFFFF;
     }
 
     private static float length(float gx, float gy, float gz) {
