@@ -2,8 +2,7 @@ package volvis.render;
 
 import volvis.volume.BrickedVoxels;
 import volvis.volume.Filter;
-import volvis.volume.GradientVolume;
-import volvis.volume.OnTheFlyGradients;
+import volvis.volume.GradientField;
 import volvis.volume.Volume;
 
 /**
@@ -22,10 +21,8 @@ final class Frame {
     final Camera camera;
     /** The scene's filter behind one final class (monomorphic per-sample calls). */
     final VoxelSampler sampler;
-    /** The stored gradients, or null when the scene does not need them or they are computed per sample. */
-    final GradientVolume gradients;
-    /** The gradients computed per sample from the voxels, or null (not needed, or stored). */
-    final OnTheFlyGradients computedGradients;
+    /** The gradient field (stored or computed per sample) where the scene needs it; else null. */
+    final GradientField gradients;
     /** G, the largest gradient length over the voxels, where the scene needs gradients; else 0. */
     final double largestGradient;
     /** Empty-space skipping for this frame's mode and classification, or null (none). */
@@ -53,11 +50,10 @@ final class Frame {
     }
 
     /**
-     * @param gradientSource where the scene needs gradients: a {@link GradientVolume} (stored) or an
-     *                       {@link OnTheFlyGradients}; else null
+     * @param gradients      where the scene needs them: the stored or per-sample gradient field; else null
      * @param bricked        the voxels in bricks for the fast trilinear and nearest paths, or null
      */
-    Frame(Scene scene, RenderOptions options, Volume volume, TransferTable transferTable, Object gradientSource,
+    Frame(Scene scene, RenderOptions options, Volume volume, TransferTable transferTable, GradientField gradients,
           double largestGradient, EmptySpace emptySpace, BrickedVoxels bricked) {
         this.scene = scene;
         this.options = options;
@@ -66,14 +62,10 @@ final class Frame {
         this.sampler = new VoxelSampler(scene.interpolation(), volume, bricked);
         this.emptySpace = emptySpace;
         this.largestGradient = largestGradient;
-        Mode mode = scene.mode();
-        boolean shades = (mode == Mode.COMPOSITE || mode == Mode.ISOSURFACE || mode == Mode.LEVOY || mode == Mode.KNISS)
-                && scene.shading().enabled();
-        this.shader = shades ? Shader.of(scene.shading()) : new Shader.None();
-        this.gradients = gradientSource instanceof GradientVolume g ? g : null;
-        this.computedGradients = gradientSource instanceof OnTheFlyGradients g ? g : null;
-        if (needsGradients(scene) && gradients == null && computedGradients == null) {
-            throw new IllegalArgumentException("mode " + mode + " needs gradients");
+        this.shader = shades(scene) ? Shader.of(scene.shading()) : new Shader.None();
+        this.gradients = gradients;
+        if (needsGradients(scene) && gradients == null) {
+            throw new IllegalArgumentException("mode " + scene.mode() + " needs gradients");
         }
         this.nearestGradients = scene.interpolation() == Filter.NEAREST;
         this.step = scene.effectiveStep(volume) * options.stepMultiplier();
@@ -91,10 +83,14 @@ final class Frame {
 
     /** Whether a scene reads gradients: shading in a mode that shades, levoy and kniss (never MIP). */
     static boolean needsGradients(Scene scene) {
+        return shades(scene) || scene.mode() == Mode.LEVOY || scene.mode() == Mode.KNISS;
+    }
+
+    /** Whether the scene's mode shades (all but slicer, MIP and LMIP) and its shading is on. */
+    private static boolean shades(Scene scene) {
         Mode mode = scene.mode();
-        boolean shades = (mode == Mode.COMPOSITE || mode == Mode.ISOSURFACE || mode == Mode.LEVOY || mode == Mode.KNISS)
+        return (mode == Mode.COMPOSITE || mode == Mode.ISOSURFACE || mode == Mode.LEVOY || mode == Mode.KNISS)
                 && scene.shading().enabled();
-        return shades || mode == Mode.LEVOY || mode == Mode.KNISS;
     }
 
     static double smallestSpacing(Volume v) {
@@ -103,13 +99,7 @@ final class Frame {
 
     /** Writes the gradient at a voxel position to g[0..2] (trilinear, or nearest for the nearest filter); returns |g|. */
     double gradient(double x, double y, double z, double[] g) {
-        if (computedGradients != null) {
-            if (nearestGradients) {
-                computedGradients.nearest(x, y, z, g);
-            } else {
-                computedGradients.interpolate(x, y, z, g);
-            }
-        } else if (nearestGradients) {
+        if (nearestGradients) {
             gradients.nearest(x, y, z, g);
         } else {
             gradients.interpolate(x, y, z, g);

@@ -14,6 +14,7 @@ import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.BooleanSupplier;
 import volvis.volume.BrickedVoxels;
+import volvis.volume.GradientField;
 import volvis.volume.GradientVolume;
 import volvis.volume.OnTheFlyGradients;
 import volvis.volume.Volume;
@@ -179,13 +180,12 @@ public final class RaycastRenderer {
      * Stored gradients (12 bytes a voxel) while they fit a quarter of the heap or exist already, else computed
      * per sample from the voxels; with G (the largest |g|) where {@code needLargest}. Cached per spaced volume.
      */
-
     private GradientCache gradients(Volume spaced, boolean needLargest) {
         GradientCache c = gradientCache;
         if (c != null && c.volume == spaced && (!needLargest || !Double.isNaN(c.largest))) {
             return c;
         }
-        Object source;
+        GradientField source;
         double largest = Double.NaN;
         if (storesGradients(spaced)) {
             GradientVolume g = spaced.gradients();
@@ -267,7 +267,7 @@ public final class RaycastRenderer {
         return space;
     }
 
-    private record GradientCache(Volume volume, Object source, double largest) {
+    private record GradientCache(Volume volume, GradientField source, double largest) {
     }
 
     private record SpaceCache(Volume volume, Object key, EmptySpace space, Object filter) {

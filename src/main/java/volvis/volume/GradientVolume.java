@@ -11,7 +11,7 @@ import java.util.stream.IntStream;
  * {@link Volume#gradients()}, which computes it once on first use. Immutable and thread-safe; the
  * sampling methods allocate nothing.
  */
-public final class GradientVolume {
+public final class GradientVolume implements GradientField {
     private final int dimX;
     private final int dimY;
     private final int dimZ;
@@ -117,6 +117,7 @@ public final class GradientVolume {
      * The trilinearly interpolated gradient at voxel coordinates (x, y, z), clamp-to-edge, written to
      * {@code out[0..2]}; no allocation.
      */
+    @Override
     public void interpolate(double x, double y, double z, double[] out) {
         x = CubicKernels.clampToGrid(x, dimX - 1);
         y = CubicKernels.clampToGrid(y, dimY - 1);
@@ -161,6 +162,7 @@ public final class GradientVolume {
     }
 
     /** The gradient of the nearest voxel, floor(x + 0.5) per axis, clamp-to-edge, written to {@code out[0..2]}. */
+    @Override
     public void nearest(double x, double y, double z, double[] out) {
         int ix = (int) (CubicKernels.clampToGrid(x, dimX - 1) + 0.5);
         int iy = (int) (CubicKernels.clampToGrid(y, dimY - 1) + 0.5);

@@ -10,7 +10,7 @@ import java.util.stream.IntStream;
  * reads, cache-resident). Values are in double precision (the stored field rounds them to float).
  * Immutable and thread-safe; allocates nothing per sample.
  */
-public final class OnTheFlyGradients {
+public final class OnTheFlyGradients implements GradientField {
     private final byte[] bytes;
     private final short[] shorts;
     private final int maxX;
@@ -40,6 +40,7 @@ public final class OnTheFlyGradients {
     }
 
     /** The trilinearly interpolated gradient at voxel coordinates (x, y, z), clamp-to-edge, written to out[0..2]. */
+    @Override
     public void interpolate(double x, double y, double z, double[] out) {
         x = x < 0 ? 0 : (x > maxX ? maxX : x);
         y = y < 0 ? 0 : (y > maxY ? maxY : y);
@@ -105,6 +106,7 @@ public final class OnTheFlyGradients {
     }
 
     /** The gradient of the nearest voxel, floor(x + 0.5) per axis, clamp-to-edge, written to out[0..2]. */
+    @Override
     public void nearest(double x, double y, double z, double[] out) {
         int ix = clampIndex((int) Math.floor((x < 0 ? 0 : x) + 0.5), maxX);
         int iy = clampIndex((int) Math.floor((y < 0 ? 0 : y) + 0.5), maxY);
