@@ -47,7 +47,7 @@ public final class AnalyticGroundTruth {
             throw new IllegalArgumentException("the analytic ground truth renders composite, isosurface and mip, not "
                     + mode.key());
         }
-        OrthoCamera camera = new OrthoCamera(scene.view(), scene.width(), scene.height(), dims, spacing);
+        TruthCamera camera = new TruthCamera(scene.view(), scene.width(), scene.height(), dims, spacing);
         int n = scene.width() * scene.height();
         boolean iso = mode == Mode.ISOSURFACE;
         TruthImage image = new TruthImage(scene.width(), scene.height(), new double[3 * n],
@@ -67,7 +67,7 @@ public final class AnalyticGroundTruth {
         return image;
     }
 
-    private void renderRow(Scene scene, OrthoCamera camera, double step, int py, TruthImage image) {
+    private void renderRow(Scene scene, TruthCamera camera, double step, int py, TruthImage image) {
         RayWork work = new RayWork(scene, camera, step);
         for (int px = 0; px < scene.width(); px++) {
             int p = py * scene.width() + px;
@@ -97,7 +97,7 @@ public final class AnalyticGroundTruth {
         final double[] gradient = new double[3];
         final double[] shaded = new double[3];
         final double[] normal = new double[3];
-        final OrthoCamera camera;
+        final TruthCamera camera;
         final double step;
         final double[] w;
         final Shading shading;
@@ -107,7 +107,7 @@ public final class AnalyticGroundTruth {
         final double[] isoColor;
         final boolean refine;
 
-        RayWork(Scene scene, OrthoCamera camera, double step) {
+        RayWork(Scene scene, TruthCamera camera, double step) {
             this.camera = camera;
             this.step = step;
             this.w = camera.towardsViewer();
@@ -130,7 +130,7 @@ public final class AnalyticGroundTruth {
             double g = 0;
             double b = 0;
             double a = 0;
-            long count = OrthoCamera.samplesOnRay(t1 - t0, step);
+            long count = TruthCamera.samplesOnRay(t1 - t0, step);
             for (long k = 0; k < count && a < OPAQUE; k++) {
                 double t = t0 + k * step;
                 transfer.evaluate(valueAt(t), tf);
@@ -156,7 +156,7 @@ public final class AnalyticGroundTruth {
         }
 
         void isosurface(double t0, double t1, double[] bg, TruthImage image, int p) {
-            long count = OrthoCamera.samplesOnRay(t1 - t0, step);
+            long count = TruthCamera.samplesOnRay(t1 - t0, step);
             double previous = t0;
             for (long k = 0; k < count; k++) {
                 double t = t0 + k * step;
@@ -192,7 +192,7 @@ public final class AnalyticGroundTruth {
 
         void mip(double t0, double t1, double[] out, int o) {
             double best = Double.NEGATIVE_INFINITY;
-            long count = OrthoCamera.samplesOnRay(t1 - t0, step);
+            long count = TruthCamera.samplesOnRay(t1 - t0, step);
             for (long k = 0; k < count; k++) {
                 best = Math.max(best, valueAt(t0 + k * step));
             }

@@ -36,7 +36,7 @@ public final class IsoNormalProbe {
      */
     public static NormalError compare(Volume grid, Scene scene, Filter filter, double step, boolean refine,
                                       TruthImage truth, double layerTolerance) {
-        OrthoCamera camera = new OrthoCamera(scene.view(), scene.width(), scene.height(), grid.dims(), grid.spacing());
+        TruthCamera camera = new TruthCamera(scene.view(), scene.width(), scene.height(), grid.dims(), grid.spacing());
         Sampler sampler = Sampler.of(filter, grid);
         GradientVolume gradients = grid.gradients();
         double iso = scene.effectiveIsoValue(grid);
@@ -96,7 +96,7 @@ public final class IsoNormalProbe {
                 compared, mismatches, cutFaces, probe);
     }
 
-    private static void gradientAt(Volume grid, GradientVolume gradients, Filter filter, OrthoCamera camera,
+    private static void gradientAt(Volume grid, GradientVolume gradients, Filter filter, TruthCamera camera,
                                    double[] origin, double t, double[] point, double[] g) {
         camera.pointAt(origin, t, point);
         double vx = point[0] / grid.spacing(0);
@@ -109,9 +109,9 @@ public final class IsoNormalProbe {
         }
     }
 
-    private static double firstHit(Sampler sampler, Volume grid, OrthoCamera camera, double[] origin, double[] t,
+    private static double firstHit(Sampler sampler, Volume grid, TruthCamera camera, double[] origin, double[] t,
                                    double step, double iso, boolean refine, double[] point) {
-        long count = OrthoCamera.samplesOnRay(t[1] - t[0], step);
+        long count = TruthCamera.samplesOnRay(t[1] - t[0], step);
         for (long k = 0; k < count; k++) {
             double tk = t[0] + k * step;
             if (valueAt(sampler, grid, camera, origin, tk, point) >= iso) {
@@ -134,7 +134,7 @@ public final class IsoNormalProbe {
         return Double.NaN;
     }
 
-    private static double valueAt(Sampler sampler, Volume grid, OrthoCamera camera, double[] origin, double t,
+    private static double valueAt(Sampler sampler, Volume grid, TruthCamera camera, double[] origin, double t,
                                   double[] point) {
         camera.pointAt(origin, t, point);
         return sampler.sample(point[0] / grid.spacing(0), point[1] / grid.spacing(1), point[2] / grid.spacing(2));

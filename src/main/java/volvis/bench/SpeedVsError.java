@@ -100,7 +100,7 @@ public final class SpeedVsError {
             renderer.render(warm, RenderOptions.full().withThreads(threads));
             renderer.render(warm, RenderOptions.full().withThreads(threads));
         }
-        OrthoCamera camera = new OrthoCamera(base.view(), base.width(), base.height(), grid.dims(), grid.spacing());
+        TruthCamera camera = new TruthCamera(base.view(), base.width(), base.height(), grid.dims(), grid.spacing());
         Map<Double, Long> nominal = new HashMap<>();
         List<BenchRow> rows = new ArrayList<>();
         for (BenchSetting s : plan.settings(bench)) {

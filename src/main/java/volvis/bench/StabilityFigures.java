@@ -149,7 +149,7 @@ public final class StabilityFigures {
     }
 
     private static int coverage(Scene s, Volume v) {
-        OrthoCamera cam = new OrthoCamera(s.view(), s.width(), s.height(), v.dims(), v.spacing());
+        TruthCamera cam = new TruthCamera(s.view(), s.width(), s.height(), v.dims(), v.spacing());
         double[] o = new double[3];
         int c = 0;
         for (int py = 0; py < s.height(); py++) {

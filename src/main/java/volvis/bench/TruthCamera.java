@@ -6,7 +6,7 @@ import volvis.render.View;
  * SCENE.md's orthographic camera, written out independently of the renderer under test: the ray
  * through each pixel and its clipping to the volume's box [0, E] (E = (dims - 1)·spacing).
  */
-public final class OrthoCamera {
+public final class TruthCamera {
     private final int width;
     private final int height;
     private final double[] extent = new double[3];
@@ -18,7 +18,7 @@ public final class OrthoCamera {
     private final double panX;
     private final double panY;
 
-    public OrthoCamera(View view, int width, int height, int[] dims, double[] spacing) {
+    public TruthCamera(View view, int width, int height, int[] dims, double[] spacing) {
         this.width = width;
         this.height = height;
         double diagonal2 = 0;
