@@ -9,7 +9,7 @@ package volvis.render;
  *
  * <p>Instances hold per-ray scratch and belong to one thread; create one per worker with {@link #create}.
  */
-sealed interface RayFunction permits SlicerRay, MipRay, LmipRay, CompositingRay, IsosurfaceRay {
+sealed interface RayFunction permits SlicerRay, MipRay, LmipRay, CompositingRay, TrilinearCompositeRay, IsosurfaceRay {
 
     /** Writes the ray's colour (background included, not clamped) to rgb[0..2]. */
     void trace(double x0, double y0, double z0, double dx, double dy, double dz, int count, double[] rgb);
@@ -25,7 +25,7 @@ sealed interface RayFunction permits SlicerRay, MipRay, LmipRay, CompositingRay,
             case SLICER -> new SlicerRay(frame);
             case MIP -> new MipRay(frame);
             case LMIP -> new LmipRay(frame);
-            case COMPOSITE -> new CompositeRay(frame);
+            case COMPOSITE -> TrilinearCompositeRay.applies(frame) ? new TrilinearCompositeRay(frame) : new CompositeRay(frame);
             case ISOSURFACE -> new IsosurfaceRay(frame);
             case LEVOY -> new LevoyRay(frame);
             case KNISS -> new KnissRay(frame);

@@ -22,9 +22,14 @@ final class RayTracer {
     private final double[] span = new double[2];
 
     RayTracer(Frame frame) {
+        this(frame, RayFunction.create(frame));
+    }
+
+    /** A tracer with a given ray function (tests compare two functions on the same rays). */
+    RayTracer(Frame frame, RayFunction function) {
         this.frame = frame;
         this.camera = frame.camera;
-        this.function = RayFunction.create(frame);
+        this.function = function;
         this.planar = function.samplesPlane();
         this.step = frame.step;
         this.invSx = 1 / frame.volume.spacing(0);

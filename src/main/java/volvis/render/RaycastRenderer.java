@@ -92,14 +92,7 @@ public final class RaycastRenderer {
     }
 
     private FrameJob execute(Scene scene, RenderOptions options, BooleanSupplier cancelled, int block, boolean argb) {
-        Volume spaced = spaced(scene);
-        TransferTable table = scene.mode() == Mode.COMPOSITE ? table(scene, options, spaced) : null;
-        GradientCache gradients = Frame.needsGradients(scene) ? gradients(spaced, scene.mode() == Mode.LEVOY
-                || scene.mode() == Mode.KNISS) : null;
-        double largest = gradients == null ? 0 : gradients.largest;
-        Frame frame = new Frame(scene, options, spaced, table, gradients == null ? null : gradients.source, largest,
-                skipping ? emptySpace(scene, spaced, table, largest) : null,
-                VoxelSampler.usesBricks(scene.interpolation()) && scene.mode() != Mode.SLICER ? bricked() : null);
+        Frame frame = frame(scene, options);
         int columns = ceilDiv(scene.width(), block);
         int rows = ceilDiv(scene.height(), block);
         FrameJob job = argb
@@ -110,6 +103,18 @@ public final class RaycastRenderer {
             throw new CancellationException("render cancelled");
         }
         return job;
+    }
+
+    /** Everything the rays of one frame share (tables, gradients, empty space), from the caches where it can. */
+    Frame frame(Scene scene, RenderOptions options) {
+        Volume spaced = spaced(scene);
+        TransferTable table = scene.mode() == Mode.COMPOSITE ? table(scene, options, spaced) : null;
+        GradientCache gradients = Frame.needsGradients(scene) ? gradients(spaced, scene.mode() == Mode.LEVOY
+                || scene.mode() == Mode.KNISS) : null;
+        double largest = gradients == null ? 0 : gradients.largest;
+        return new Frame(scene, options, spaced, table, gradients == null ? null : gradients.source, largest,
+                skipping ? emptySpace(scene, spaced, table, largest) : null,
+                VoxelSampler.usesBricks(scene.interpolation()) && scene.mode() != Mode.SLICER ? bricked() : null);
     }
 
     private void checkRenderable() {

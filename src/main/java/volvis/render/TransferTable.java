@@ -27,6 +27,8 @@ final class TransferTable {
     private final int intervals;
     /** opaqueBefore[i]: how many of the nodes 0 … i − 1 have a non-zero α' (for {@link #transparent}). */
     private final int[] opaqueBefore;
+    /** {@link #interpolationNodes}, made on first use (a benign race: every thread makes the same array). */
+    private volatile double[] interpolationNodes;
 
     private TransferTable(TransferFunction tf, double lo, double hi, double exponent, float[] table, int intervals) {
         this.tf = tf;
@@ -69,6 +71,64 @@ final class TransferTable {
             }
         }
         return true;
+    }
+
+    /**
+     * {@link #transparent} for whole-number ranges within [lowest, highest] (8- and 16-bit voxels), as two
+     * counts looked up by value: the same nodes are tested, so the answer is the same. Tabulated tables only.
+     */
+    VoxelRanges voxelRanges(int lowest, int highest) {
+        int n = highest - lowest + 1;
+        int[] before = new int[n];
+        int[] through = new int[n];
+        for (int v = lowest; v <= highest; v++) {
+            int i = node(v);
+            before[v - lowest] = opaqueBefore[i];
+            through[v - lowest] = opaqueBefore[Math.min(i + 1, intervals) + 1];
+        }
+        return new VoxelRanges(lowest, before, through);
+    }
+
+    /** Whether the table is transparent on [min, max] for whole voxel values (see {@link #voxelRanges}). */
+    record VoxelRanges(int lowest, int[] before, int[] through) {
+        boolean transparent(int min, int max) {
+            return through[max - lowest] == before[min - lowest];
+        }
+    }
+
+    /**
+     * The table as {@link #lookup} reads it, for loops that inline it: per interval i, at 8·i, the
+     * r, g, b, α' of node i each followed by its difference to node i + 1, that difference taken in
+     * float as lookup takes it, so that {@code n[8i + 2c] + f · n[8i + 2c + 1]} is lookup's very value.
+     * Built on first use (tabulated tables only).
+     */
+    double[] interpolationNodes() {
+        double[] n = interpolationNodes;
+        if (n == null) {
+            n = new double[8 * intervals];
+            for (int i = 0; i < intervals; i++) {
+                for (int c = 0; c < 4; c++) {
+                    n[8 * i + 2 * c] = table[4 * i + c];
+                    n[8 * i + 2 * c + 1] = table[4 * i + 4 + c] - table[4 * i + c];
+                }
+            }
+            interpolationNodes = n;
+        }
+        return n;
+    }
+
+    /** The value of node 0: a lookup's position is (value − lo)·invDelta. */
+    double lo() {
+        return lo;
+    }
+
+    double invDelta() {
+        return invDelta;
+    }
+
+    /** The number of intervals (nodes − 1). */
+    int intervals() {
+        return intervals;
     }
 
     /** The table node at or below {@code value}, clamped to 0 … intervals. */

@@ -20,6 +20,7 @@ final class VoxelSampler {
 
     private final Sampler sampler;
     private final int kind;
+    private final BrickedVoxels bricked;
     private final byte[] bytes;
     private final short[] shorts;
     private final int[] xOffset;
@@ -35,6 +36,7 @@ final class VoxelSampler {
     /** @param bricked the volume's voxels in bricks, for the trilinear and nearest paths (null: generic only) */
     VoxelSampler(Filter filter, Volume volume, BrickedVoxels bricked) {
         this.sampler = Sampler.of(filter, volume);
+        this.bricked = bricked;
         this.bytes = bricked == null ? null : bricked.bytes();
         this.shorts = bricked == null ? null : bricked.shorts();
         this.xOffset = bricked == null ? null : bricked.xOffsets();
@@ -58,6 +60,11 @@ final class VoxelSampler {
         return kind == FAST_TRILINEAR
                 ? new VoxelCursor(this, bytes, shorts, xOffset, yOffset, zOffset, maxX, maxY, maxZ)
                 : new VoxelCursor(this);
+    }
+
+    /** The voxels the fast trilinear path reads, or null when this sampler has no such path. */
+    BrickedVoxels trilinearVoxels() {
+        return kind == FAST_TRILINEAR ? bricked : null;
     }
 
     /** Whether the scene's filter uses the bricked voxels. */

@@ -161,6 +161,25 @@ public final class GradientVolume implements GradientField {
         return c0 + fz * (c1 - c0);
     }
 
+    @Override
+    public void cellCorners(int x0, int y0, int z0, double[] out) {
+        float[] g = components;
+        int o = 3 * (x0 + dimX * y0 + strideZ * z0);
+        for (int c = 0; c < 3; c++) {
+            int a = o + c;
+            int b = 8 * c;
+            // the x differences in float, as trilinear() forms them
+            out[b] = g[a];
+            out[b + 1] = g[a + stepX] - g[a];
+            out[b + 2] = g[a + stepY];
+            out[b + 3] = g[a + stepX + stepY] - g[a + stepY];
+            out[b + 4] = g[a + stepZ];
+            out[b + 5] = g[a + stepX + stepZ] - g[a + stepZ];
+            out[b + 6] = g[a + stepY + stepZ];
+            out[b + 7] = g[a + stepX + stepY + stepZ] - g[a + stepY + stepZ];
+        }
+    }
+
     /** The gradient of the nearest voxel, floor(x + 0.5) per axis, clamp-to-edge, written to {@code out[0..2]}. */
     @Override
     public void nearest(double x, double y, double z, double[] out) {

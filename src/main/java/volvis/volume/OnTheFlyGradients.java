@@ -100,6 +100,58 @@ public final class OnTheFlyGradients implements GradientField {
         out[2] = gz;
     }
 
+    /**
+     * The eight corners' differences of one cell, formed with exactly the offsets and scales that
+     * {@link #interpolate} uses (its set-up is repeated here rather than shared: sharing it would cost
+     * interpolate an array per sample).
+     */
+    @Override
+    public void cellCorners(int x0, int y0, int z0, double[] out) {
+        int x1 = Math.min(x0 + 1, maxX);
+        int y1 = Math.min(y0 + 1, maxY);
+        int z1 = Math.min(z0 + 1, maxZ);
+        int ax0 = Math.max(x0 - 1, 0);
+        int bx0 = Math.min(x0 + 1, maxX);
+        int ax1 = Math.max(x1 - 1, 0);
+        int bx1 = Math.min(x1 + 1, maxX);
+        double sx0 = invSx / (bx0 - ax0);
+        double sx1 = invSx / (bx1 - ax1);
+        int ay0 = Math.max(y0 - 1, 0) * strideY;
+        int by0 = Math.min(y0 + 1, maxY) * strideY;
+        int ay1 = Math.max(y1 - 1, 0) * strideY;
+        int by1 = Math.min(y1 + 1, maxY) * strideY;
+        double sy0 = invSy * strideY / (by0 - ay0);
+        double sy1 = invSy * strideY / (by1 - ay1);
+        int az0 = Math.max(z0 - 1, 0) * strideZ;
+        int bz0 = Math.min(z0 + 1, maxZ) * strideZ;
+        int az1 = Math.max(z1 - 1, 0) * strideZ;
+        int bz1 = Math.min(z1 + 1, maxZ) * strideZ;
+        double sz0 = invSz * strideZ / (bz0 - az0);
+        double sz1 = invSz * strideZ / (bz1 - az1);
+        int py0 = y0 * strideY;
+        int py1 = y1 * strideY;
+        int pz0 = z0 * strideZ;
+        int pz1 = z1 * strideZ;
+        edge(out, 0, dx(py0 + pz0, ax0, bx0, sx0), dx(py0 + pz0, ax1, bx1, sx1));
+        edge(out, 2, dx(py1 + pz0, ax0, bx0, sx0), dx(py1 + pz0, ax1, bx1, sx1));
+        edge(out, 4, dx(py0 + pz1, ax0, bx0, sx0), dx(py0 + pz1, ax1, bx1, sx1));
+        edge(out, 6, dx(py1 + pz1, ax0, bx0, sx0), dx(py1 + pz1, ax1, bx1, sx1));
+        edge(out, 8, dx(x0 + pz0, ay0, by0, sy0), dx(x1 + pz0, ay0, by0, sy0));
+        edge(out, 10, dx(x0 + pz0, ay1, by1, sy1), dx(x1 + pz0, ay1, by1, sy1));
+        edge(out, 12, dx(x0 + pz1, ay0, by0, sy0), dx(x1 + pz1, ay0, by0, sy0));
+        edge(out, 14, dx(x0 + pz1, ay1, by1, sy1), dx(x1 + pz1, ay1, by1, sy1));
+        edge(out, 16, dx(x0 + py0, az0, bz0, sz0), dx(x1 + py0, az0, bz0, sz0));
+        edge(out, 18, dx(x0 + py1, az0, bz0, sz0), dx(x1 + py1, az0, bz0, sz0));
+        edge(out, 20, dx(x0 + py0, az1, bz1, sz1), dx(x1 + py0, az1, bz1, sz1));
+        edge(out, 22, dx(x0 + py1, az1, bz1, sz1), dx(x1 + py1, az1, bz1, sz1));
+    }
+
+    /** One edge of {@link #cellCorners}: the x0 end and the difference lerp forms, b − a. */
+    private static void edge(double[] out, int at, double a, double b) {
+        out[at] = a;
+        out[at + 1] = b - a;
+    }
+
     /** (f[base + hi] − f[base + lo]) · scale: one central (or one-sided) difference. */
     private double dx(int base, int lo, int hi, double scale) {
         return (at(base + hi) - at(base + lo)) * scale;

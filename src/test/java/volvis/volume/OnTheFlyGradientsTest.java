@@ -5,7 +5,10 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import java.util.Random;
 import org.junit.jupiter.api.Test;
 
-/** Gradients computed at the sample equal the stored field's (which is float-rounded), at random points. */
+/**
+ * Gradients computed at the sample equal the stored field's (which is float-rounded), at random points; and
+ * both fields' cell corners interpolate to exactly what {@link GradientField#interpolate} gives.
+ */
 class OnTheFlyGradientsTest {
 
     @Test
@@ -40,5 +43,36 @@ class OnTheFlyGradientsTest {
             }
         }
         assertEquals(stored.maxMagnitude(), computed.maxMagnitude(), 1e-4 * stored.maxMagnitude());
+    }
+
+    @Test
+    void cellCornersInterpolateToExactlyTheSampleGradient() {
+        Random random = new Random(8);
+        for (int[] dims : new int[][] {{9, 6, 7}, {2, 5, 3}, {12, 2, 2}}) {
+            short[] data = new short[dims[0] * dims[1] * dims[2]];
+            for (int i = 0; i < data.length; i++) {
+                data[i] = (short) random.nextInt(65536);
+            }
+            Volume v = Volume.ofShorts("random", dims, new double[] {0.9, 1.3, 2.1}, data);
+            GradientField[] fields = {v.gradients(), new OnTheFlyGradients(v)};
+            double[] corners = new double[24];
+            double[] expected = new double[3];
+            for (GradientField field : fields) {
+                for (int n = 0; n < 4000; n++) {
+                    double x = random.nextDouble() * (dims[0] - 1);
+                    double y = random.nextDouble() * (dims[1] - 1);
+                    double z = n % 9 == 0 ? dims[2] - 1 : random.nextDouble() * (dims[2] - 1); // the far face too
+                    int x0 = Math.min((int) x, Math.max(dims[0] - 2, 0));
+                    int y0 = Math.min((int) y, Math.max(dims[1] - 2, 0));
+                    int z0 = Math.min((int) z, Math.max(dims[2] - 2, 0));
+                    field.interpolate(x, y, z, expected);
+                    field.cellCorners(x0, y0, z0, corners);
+                    for (int c = 0; c < 3; c++) {
+                        assertEquals(expected[c], GradientField.interpolateCell(corners, c, x - x0, y - y0, z - z0), 0,
+                                field.getClass().getSimpleName() + " component " + c + " at " + x + "," + y + "," + z);
+                    }
+                }
+            }
+        }
     }
 }

@@ -1,0 +1,278 @@
+package volvis.render;
+
+import volvis.volume.BrickedVoxels;
+import volvis.volume.GradientField;
+
+/**
+ * {@code composite} in its most common form, in one loop: front to back, the trilinear filter over 8- or
+ * 16-bit voxels, a tabulated transfer table, unshaded or shaded with trilinear gradients. It does what
+ * {@link CompositeRay} does through {@link VoxelCursor}, {@link TransferTable#lookup} and
+ * {@link Frame#shade}, with the same operations in the same order (so every pixel is bit-identical;
+ * {@code TrilinearCompositeRayTest} compares the two), but per cell instead of per sample where it can:
+ * <ul>
+ *   <li>the eight corners are read once per cell as integers, and the cell's transparency (the table
+ *       gives α' = 0 on the corners' whole [min, max]) is two lookups by voxel value
+ *       ({@link TransferTable.VoxelRanges}), before anything is converted to floating point;</li>
+ *   <li>the four x differences of the cell are formed once, not at every sample in it;</li>
+ *   <li>with shading, the cell's eight corner gradients are fetched once ({@link GradientField#cellCorners})
+ *       and only when a visible sample needs them, and share the sample's cell and fractions;</li>
+ *   <li>the table lookup and compositing work on locals: no scratch arrays, no calls per sample.</li>
+ * </ul>
+ * Mutable per-ray state: one instance per worker thread.
+ */
+final class TrilinearCompositeRay implements RayFunction {
+    private final byte[] bytes;
+    private final short[] shorts;
+    private final int[] xOffset;
+    private final int[] yOffset;
+    private final int[] zOffset;
+    private final int maxX;
+    private final int maxY;
+    private final int maxZ;
+    private final int lastX;
+    private final int lastY;
+    private final int lastZ;
+
+    private final double[] nodes;
+    private final double tableLo;
+    private final double invDelta;
+    private final int intervals;
+    private final TransferTable.VoxelRanges ranges;
+
+    private final double bgR;
+    private final double bgG;
+    private final double bgB;
+    private final double earlyTermination;
+    private final EmptySpace space;
+
+    private final boolean shading;
+    private final Shader shader;
+    private final GradientField gradients;
+    private final double wx;
+    private final double wy;
+    private final double wz;
+    private final double[] gradientCorners = new double[24];
+    private final double[] shaded = new double[3];
+
+    // the current cell: lower corner, transparency, corner values and x differences (edge y z: 00, 10, 01, 11)
+    private int cellX = -1;
+    private int cellY = -1;
+    private int cellZ = -1;
+    private boolean cellTransparent;
+    private boolean cellGradients;
+    private double v00;
+    private double d00;
+    private double v10;
+    private double d10;
+    private double v01;
+    private double d01;
+    private double v11;
+    private double d11;
+
+    /** Whether {@code frame} is one this loop renders (else {@link CompositeRay} does). */
+    static boolean applies(Frame frame) {
+        return frame.scene.mode() == Mode.COMPOSITE
+                && frame.options.compositingOrder() == CompositingOrder.FRONT_TO_BACK
+                && frame.sampler.trilinearVoxels() != null
+                && frame.transferTable != null && frame.transferTable.tabulated()
+                && (!frame.shader.enabled() || (frame.gradients != null && !frame.nearestGradients))
+                && !Boolean.getBoolean("volvis.genericComposite"); // for before/after measurements
+    }
+
+    TrilinearCompositeRay(Frame frame) {
+        BrickedVoxels voxels = frame.sampler.trilinearVoxels();
+        this.bytes = voxels.bytes();
+        this.shorts = voxels.shorts();
+        this.xOffset = voxels.xOffsets();
+        this.yOffset = voxels.yOffsets();
+        this.zOffset = voxels.zOffsets();
+        this.maxX = frame.volume.dimX() - 1;
+        this.maxY = frame.volume.dimY() - 1;
+        this.maxZ = frame.volume.dimZ() - 1;
+        this.lastX = Math.max(maxX - 1, 0);
+        this.lastY = Math.max(maxY - 1, 0);
+        this.lastZ = Math.max(maxZ - 1, 0);
+        TransferTable table = frame.transferTable;
+        this.nodes = table.interpolationNodes();
+        this.tableLo = table.lo();
+        this.invDelta = table.invDelta();
+        this.intervals = table.intervals();
+        this.ranges = table.voxelRanges((int) frame.volume.min(), (int) frame.volume.max());
+        this.bgR = frame.backgroundR;
+        this.bgG = frame.backgroundG;
+        this.bgB = frame.backgroundB;
+        this.earlyTermination = frame.options.earlyTermination();
+        this.space = frame.emptySpace;
+        this.shading = frame.shader.enabled();
+        this.shader = frame.shader;
+        this.gradients = frame.gradients;
+        this.wx = frame.wx;
+        this.wy = frame.wy;
+        this.wz = frame.wz;
+    }
+
+    @Override
+    public void trace(double x0, double y0, double z0, double dx, double dy, double dz, int count, double[] rgb) {
+        double r = 0;
+        double g = 0;
+        double b = 0;
+        double opacity = 0;
+        int k = 0;
+        while (k < count) {
+            int end = count;
+            if (space != null) {
+                // the run of samples in the current brick: skipped whole where its opacity is 0 throughout
+                long span = space.span(x0 + k * dx, y0 + k * dy, z0 + k * dz, dx, dy, dz);
+                end = (int) Math.min(count, (long) k + EmptySpace.run(span));
+                if (!space.visible(EmptySpace.brick(span))) {
+                    k = end;
+                    continue;
+                }
+            }
+            // x0 + k·dx is monotone in k (rounding included), so a run whose first and last samples lie in
+            // the volume needs no clamping at all: the test is per run, not per sample
+            boolean clamp = !(inside(x0 + k * dx, y0 + k * dy, z0 + k * dz)
+                    && inside(x0 + (end - 1) * dx, y0 + (end - 1) * dy, z0 + (end - 1) * dz));
+            for (; k < end; k++) {
+                double x = x0 + k * dx;
+                double y = y0 + k * dy;
+                double z = z0 + k * dz;
+                if (clamp) {
+                    x = x < 0 ? 0 : (x > maxX ? maxX : x);
+                    y = y < 0 ? 0 : (y > maxY ? maxY : y);
+                    z = z < 0 ? 0 : (z > maxZ ? maxZ : z);
+                }
+                // on the far face: fraction 1 of the last cell, as the samplers do
+                int ix = Math.min((int) x, lastX);
+                int iy = Math.min((int) y, lastY);
+                int iz = Math.min((int) z, lastZ);
+                if (ix != cellX || iy != cellY || iz != cellZ) {
+                    load(ix, iy, iz);
+                }
+                if (cellTransparent) {
+                    continue;
+                }
+                double fx = x - ix;
+                double fy = y - iy;
+                double fz = z - iz;
+                double c00 = v00 + d00 * fx;
+                double c10 = v10 + d10 * fx;
+                double c01 = v01 + d01 * fx;
+                double c11 = v11 + d11 * fx;
+                double c0 = c00 + (c10 - c00) * fy;
+                double c1 = c01 + (c11 - c01) * fy;
+                double value = c0 + (c1 - c0) * fz;
+
+                double t = (value - tableLo) * invDelta;
+                t = t > 0 ? (t < intervals ? t : intervals) : 0;
+                int i = (int) t;
+                if (i == intervals) {
+                    i--;
+                }
+                double f = t - i;
+                int o = 8 * i;
+                double[] n = nodes;
+                double red = n[o] + f * n[o + 1];
+                double green = n[o + 2] + f * n[o + 3];
+                double blue = n[o + 4] + f * n[o + 5];
+                double alpha = n[o + 6] + f * n[o + 7];
+                if (shading) {
+                    if (!(alpha > 0)) {
+                        continue;
+                    }
+                    double[] c = shaded;
+                    c[0] = red;
+                    c[1] = green;
+                    c[2] = blue;
+                    shade(ix, iy, iz, fx, fy, fz, c);
+                    red = c[0];
+                    green = c[1];
+                    blue = c[2];
+                }
+                double weight = (1 - opacity) * alpha;
+                r += weight * red;
+                g += weight * green;
+                b += weight * blue;
+                opacity += weight;
+                if (opacity >= earlyTermination) {
+                    k = count;
+                    break;
+                }
+            }
+        }
+        double rest = 1 - opacity;
+        rgb[0] = r + rest * bgR;
+        rgb[1] = g + rest * bgG;
+        rgb[2] = b + rest * bgB;
+    }
+
+    private boolean inside(double x, double y, double z) {
+        return x >= 0 && x <= maxX && y >= 0 && y <= maxY && z >= 0 && z <= maxZ;
+    }
+
+    /** Reads the cell with lower corner (ix, iy, iz): its transparency first, its values only if it is not. */
+    private void load(int ix, int iy, int iz) {
+        cellX = ix;
+        cellY = iy;
+        cellZ = iz;
+        cellGradients = false;
+        int ax = xOffset[ix];
+        int bx = xOffset[ix < maxX ? ix + 1 : ix];
+        int ay = yOffset[iy];
+        int by = yOffset[iy < maxY ? iy + 1 : iy];
+        int az = zOffset[iz];
+        int bz = zOffset[iz < maxZ ? iz + 1 : iz];
+        int i00 = ay + az;
+        int i10 = by + az;
+        int i01 = ay + bz;
+        int i11 = by + bz;
+        int a00 = voxel(i00 + ax);
+        int b00 = voxel(i00 + bx);
+        int a10 = voxel(i10 + ax);
+        int b10 = voxel(i10 + bx);
+        int a01 = voxel(i01 + ax);
+        int b01 = voxel(i01 + bx);
+        int a11 = voxel(i11 + ax);
+        int b11 = voxel(i11 + bx);
+        int lo = Math.min(Math.min(Math.min(a00, b00), Math.min(a10, b10)),
+                Math.min(Math.min(a01, b01), Math.min(a11, b11)));
+        int hi = Math.max(Math.max(Math.max(a00, b00), Math.max(a10, b10)),
+                Math.max(Math.max(a01, b01), Math.max(a11, b11)));
+        cellTransparent = ranges.transparent(lo, hi);
+        if (cellTransparent) {
+            return;
+        }
+        // integer differences are exact, so these equal the samplers' (b − a) in double
+        v00 = a00;
+        d00 = b00 - a00;
+        v10 = a10;
+        d10 = b10 - a10;
+        v01 = a01;
+        d01 = b01 - a01;
+        v11 = a11;
+        d11 = b11 - a11;
+    }
+
+    /** Shades rgb as {@link Frame#shade} does, with the gradient interpolated in the current cell. */
+    private void shade(int ix, int iy, int iz, double fx, double fy, double fz, double[] rgb) {
+        double[] corners = gradientCorners;
+        if (!cellGradients) {
+            gradients.cellCorners(ix, iy, iz, corners);
+            cellGradients = true;
+        }
+        double gx = GradientField.interpolateCell(corners, 0, fx, fy, fz);
+        double gy = GradientField.interpolateCell(corners, 1, fx, fy, fz);
+        double gz = GradientField.interpolateCell(corners, 2, fx, fy, fz);
+        double magnitude = Math.sqrt(gx * gx + gy * gy + gz * gz);
+        if (!(magnitude > Frame.SHADING_EPSILON)) {
+            return;
+        }
+        double nDotL = Math.abs(gx * wx + gy * wy + gz * wz) / magnitude;
+        shader.shade(rgb, Math.min(nDotL, 1));
+    }
+
+    /** The unsigned voxel at a layout index (the test is on a final field: perfectly predicted). */
+    private int voxel(int i) {
+        return bytes != null ? bytes[i] & 0xFF : shorts[i] & 0xFFFF;
+    }
+}

@@ -1,0 +1,147 @@
+package volvis.render;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static volvis.render.RaycastRendererFixtures.point;
+import static volvis.render.RaycastRendererFixtures.scene;
+import static volvis.render.RaycastRendererFixtures.tf;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Random;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Test;
+import volvis.volume.BrickedVoxels;
+import volvis.volume.Filter;
+import volvis.volume.GradientField;
+import volvis.volume.OnTheFlyGradients;
+import volvis.volume.Volume;
+import volvis.volume.VolumeIO;
+
+/**
+ * The fused composite loop against the general one ({@link CompositeRay} over {@link VoxelCursor}), ray by
+ * ray on the same frame: every channel must be the very same double, with and without shading (every
+ * model, stored and per-sample gradients), skipping, early termination, on real and synthetic volumes.
+ */
+class TrilinearCompositeRayTest {
+    private static final Path DATA = Path.of("..", "shared", "datasets", "real");
+
+    @Test
+    void equalsTheGeneralLoopOnSyntheticVolumes() {
+        Random random = new Random(42);
+        List<Volume> volumes = List.of(
+                RaycastRendererFixtures.bytes(23, 17, 11, (i, j, k) -> random.nextInt(3) == 0 ? random.nextInt(256) : 90),
+                RaycastRendererFixtures.shorts(19, 2, 14, (i, j, k) -> (i * 977 + j * 3001 + k * k * 211) % 4096),
+                RaycastRendererFixtures.bytes(30, 30, 30, (i, j, k) -> {
+                    double r = Math.sqrt((i - 14.5) * (i - 14.5) + (j - 15) * (j - 15) + (k - 13) * (k - 13));
+                    return r < 11 ? 200 : (r < 13 ? 120 : 0);
+                }));
+        int compared = 0;
+        for (Volume v : volumes) {
+            compared += compareOn(v, random, 6, 36);
+        }
+        assertTrue(compared > 20000, "too few visible rays compared: " + compared);
+    }
+
+    @Test
+    void equalsTheGeneralLoopOnRealVolumes() throws IOException {
+        Path ct = DATA.resolve("ct_vtk_headsq_64x64x93_uint16.fld");
+        Path chest = DATA.resolve("ct_lidc2_chest_256x256x133_uint8.fld");
+        Assumptions.assumeTrue(Files.isRegularFile(ct) && Files.isRegularFile(chest), "shared datasets absent");
+        Random random = new Random(7);
+        compareOn(VolumeIO.read(ct), random, 6, 40);
+        compareOn(VolumeIO.read(chest).withSpacing(new double[] {1.40625, 1.40625, 2.5}), random, 4, 40);
+    }
+
+    @Test
+    void takesOnlyTheFramesItRendersExactly() {
+        Volume v = RaycastRendererFixtures.bytes(8, 8, 8, (i, j, k) -> i * 30);
+        TransferFunction t = tf(point(0, 0, 0, 0, 0), point(255, 1, 1, 1, 0.5));
+        Scene base = scene(Mode.COMPOSITE, 8, 8).transferFunction(t).build();
+        RenderOptions options = RenderOptions.full();
+        assertTrue(TrilinearCompositeRay.applies(frame(base, options, v, null, true)));
+        assertFalse(TrilinearCompositeRay.applies(frame(base, options.withCompositingOrder(CompositingOrder.BACK_TO_FRONT),
+                v, null, true)), "back to front");
+        for (Filter f : new Filter[] {Filter.NEAREST, Filter.TRICUBIC, Filter.BSPLINE}) {
+            Scene s = base.toBuilder().interpolation(f).build();
+            assertFalse(TrilinearCompositeRay.applies(frame(s, options, v, null, true)), f.toString());
+        }
+        assertFalse(TrilinearCompositeRay.applies(frame(base.toBuilder().mode(Mode.MIP).build(), options, v, null, true)));
+    }
+
+    /** Compares both loops on random scenes over {@code v}; returns the number of rays that hit something visible. */
+    private static int compareOn(Volume v, Random random, int trials, int size) {
+        ShadingModel[] models = ShadingModel.values();
+        int visible = 0;
+        for (int trial = 0; trial < trials; trial++) {
+            double lo = v.min();
+            double range = v.max() - v.min();
+            double a = lo + random.nextDouble() * 0.6 * range;
+            double w = (0.02 + random.nextDouble() * 0.3) * range;
+            TransferFunction t = tf(point(lo, 0, 0, 0, 0), point(a, 0.3, 0.2, 0.1, 0),
+                    point(a + w, random.nextDouble(), random.nextDouble(), 1, 0.05 + 0.9 * random.nextDouble()),
+                    point(Math.min(a + 2 * w, v.max()), 1, 0.8, 0.6, random.nextDouble() * 0.2),
+                    point(v.max() + 1, 1, 1, 1, random.nextInt(2) * 0.4));
+            View view = new View(random.nextDouble() * 360, random.nextDouble() * 180 - 90, random.nextDouble() * 40,
+                    0.8 + random.nextDouble(), 0, 0);
+            ShadingModel model = models[trial % models.length];
+            Scene s = scene(Mode.COMPOSITE, size, size).spacing(v.spacing()).view(view)
+                    .step(0.3 + random.nextDouble() * 1.4).transferFunction(t).shading(Shading.of(model)).build();
+            RenderOptions options = RenderOptions.full().withEarlyTermination(trial % 3 == 2 ? 1 : RenderOptions.DEFAULT_EARLY_TERMINATION);
+            List<GradientField> fields = new ArrayList<>();
+            if (model == ShadingModel.NONE) {
+                fields.add(null);
+            } else {
+                fields.add(v.gradients());
+                fields.add(new OnTheFlyGradients(v));
+            }
+            for (GradientField gradients : fields) {
+                for (boolean skipping : new boolean[] {true, false}) {
+                    Frame frame = frame(s, options, v, gradients, skipping);
+                    assertTrue(frame.transferTable.tabulated(), "test TFs must tabulate");
+                    assertTrue(TrilinearCompositeRay.applies(frame));
+                    visible += compareRays(frame, model + " trial " + trial + " skipping " + skipping
+                            + (gradients == null ? "" : " " + gradients.getClass().getSimpleName()));
+                }
+            }
+        }
+        return visible;
+    }
+
+    private static Frame frame(Scene s, RenderOptions options, Volume v, GradientField gradients, boolean skipping) {
+        double exponent = s.effectiveStep(v) * options.stepMultiplier() / Frame.smallestSpacing(v);
+        TransferTable table = TransferTable.build(s.effectiveTransferFunction(v), v.min(), v.max(), exponent);
+        double largest = gradients instanceof volvis.volume.GradientVolume g ? g.maxMagnitude() : 0;
+        EmptySpace space = skipping ? EmptySpace.bounds(v, s.interpolation()).visibleWhereOpaque(table) : null;
+        if (s.shading().enabled() && gradients == null) {
+            gradients = v.gradients();
+        }
+        return new Frame(s, options, v, table, gradients, largest, space, BrickedVoxels.linear(v));
+    }
+
+    /** Traces every pixel with both loops; returns how many differ from the background. */
+    private static int compareRays(Frame frame, String what) {
+        RayTracer general = new RayTracer(frame, new CompositeRay(frame));
+        RayTracer fused = new RayTracer(frame, new TrilinearCompositeRay(frame));
+        double[] expected = new double[3];
+        double[] actual = new double[3];
+        int visible = 0;
+        for (int py = 0; py < frame.scene.height(); py++) {
+            for (int px = 0; px < frame.scene.width(); px++) {
+                general.trace(px + 0.5, py + 0.5, expected);
+                fused.trace(px + 0.5, py + 0.5, actual);
+                for (int c = 0; c < 3; c++) {
+                    assertEquals(expected[c], actual[c], 0, what + " pixel " + px + "," + py + " channel " + c);
+                }
+                if (expected[0] != frame.backgroundR || expected[1] != frame.backgroundG || expected[2] != frame.backgroundB) {
+                    visible++;
+                }
+            }
+        }
+        return visible;
+    }
+}
