@@ -56,12 +56,15 @@ abstract sealed class CompositingRay implements RayFunction permits CompositeRay
         double g = 0;
         double b = 0;
         double opacity = 0;
+        double rx = 1 / dx; // reciprocals for the brick runs, once per ray
+        double ry = 1 / dy;
+        double rz = 1 / dz;
         int k = 0;
         while (k < count) {
             int end = count;
             if (space != null) {
                 // the run of samples in the current brick: skipped whole where its opacity is 0 throughout
-                long span = space.span(x0 + k * dx, y0 + k * dy, z0 + k * dz, dx, dy, dz);
+                long span = space.span(x0 + k * dx, y0 + k * dy, z0 + k * dz, dx, dy, dz, rx, ry, rz);
                 end = (int) Math.min(count, (long) k + EmptySpace.run(span));
                 if (!space.visible(EmptySpace.brick(span))) {
                     k = end;

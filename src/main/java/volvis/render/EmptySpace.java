@@ -133,27 +133,43 @@ final class EmptySpace {
      * one (dx, dy, dz) apart, certainly lie in that brick (low 32 bits, at least 1).
      */
     long span(double x, double y, double z, double dx, double dy, double dz) {
+        return span(x, y, z, dx, dy, dz, 1 / dx, 1 / dy, 1 / dz);
+    }
+
+    /**
+     * {@link #span} with the reciprocals (rx, ry, rz) = (1/dx, 1/dy, 1/dz) computed once per ray. The run is
+     * every sample that lies at least {@link #FACE_MARGIN} voxel inside the brick's far faces: far more than
+     * the rounding of a sample position (about 1e-13 voxel at these coordinates), so each of them is in this
+     * brick whatever the rounding, and the next run starts at the first sample beyond the face.
+     */
+    long span(double x, double y, double z, double dx, double dy, double dz, double rx, double ry, double rz) {
         double cx = x < 0 ? 0 : (x > maxX ? maxX : x);
         double cy = y < 0 ? 0 : (y > maxY ? maxY : y);
         double cz = z < 0 ? 0 : (z > maxZ ? maxZ : z);
         int bx = Math.min((int) cx >> BrickMinMax.SHIFT, lastX);
         int by = Math.min((int) cy >> BrickMinMax.SHIFT, lastY);
         int bz = Math.min((int) cz >> BrickMinMax.SHIFT, lastZ);
-        double t = Math.min(exit(x, dx, bx, lastX), Math.min(exit(y, dy, by, lastY), exit(z, dz, bz, lastZ)));
-        // samples m < ceil(t) − 1, i.e. m < t − 1: a whole step inside the brick, whatever the rounding
-        double n = Math.ceil(t) - 1;
+        double t = Math.min(exit(x, dx, rx, bx, lastX), Math.min(exit(y, dy, ry, by, lastY), exit(z, dz, rz, bz, lastZ)));
+        // samples m = 0 … run − 1 with m < t, i.e. at least FACE_MARGIN inside every face
+        double n = Math.ceil(t);
         int run = n >= 1 ? (n < Integer.MAX_VALUE ? (int) n : Integer.MAX_VALUE) : 1;
         long brick = bx + (long) bricksX * by + (long) bricksXY * bz;
         return brick << 32 | run;
     }
 
-    /** Steps until coordinate c moving by d per step leaves brick b's cells along one axis (infinite at the outer bricks). */
-    private static double exit(double c, double d, int b, int last) {
+    /** How far inside a brick's face (in voxels) a sample of a run must lie. */
+    static final double FACE_MARGIN = 1e-7;
+
+    /**
+     * Steps until coordinate c moving by d (reciprocal r) per step comes within {@link #FACE_MARGIN} of the
+     * far face of brick b along one axis (infinite at the outer bricks, which have no far face inside).
+     */
+    private static double exit(double c, double d, double r, int b, int last) {
         if (d > 0) {
-            return b == last ? Double.POSITIVE_INFINITY : ((b + 1) * BrickMinMax.SIDE - c) / d;
+            return b == last ? Double.POSITIVE_INFINITY : ((b + 1) * BrickMinMax.SIDE - FACE_MARGIN - c) * r;
         }
         if (d < 0) {
-            return b == 0 ? Double.POSITIVE_INFINITY : (c - b * BrickMinMax.SIDE) / -d;
+            return b == 0 ? Double.POSITIVE_INFINITY : (b * BrickMinMax.SIDE + FACE_MARGIN - c) * r;
         }
         return Double.POSITIVE_INFINITY;
     }

@@ -48,10 +48,13 @@ final class IsosurfaceRay implements RayFunction {
     /** The hit as a (fractional) sample index along the ray, or NaN when no sample reaches the iso value. */
     double hit(double x0, double y0, double z0, double dx, double dy, double dz, int count) {
         int end = 0;
+        double rx = 1 / dx; // reciprocals for the brick runs, once per ray
+        double ry = 1 / dy;
+        double rz = 1 / dz;
         for (int k = 0; k < count; k++) {
             if (k == end && space != null) {
                 // a skipped sample is below iso: bisection after a skip still starts at the sample before the hit
-                long span = space.span(x0 + k * dx, y0 + k * dy, z0 + k * dz, dx, dy, dz);
+                long span = space.span(x0 + k * dx, y0 + k * dy, z0 + k * dz, dx, dy, dz, rx, ry, rz);
                 end = (int) Math.min(count, (long) k + EmptySpace.run(span));
                 if (!space.visible(EmptySpace.brick(span))) {
                     k = end - 1;

@@ -27,11 +27,14 @@ final class MipRay implements RayFunction {
      */
     double maximum(double x0, double y0, double z0, double dx, double dy, double dz, int count) {
         double max = Double.NEGATIVE_INFINITY;
+        double rx = 1 / dx; // reciprocals for the brick runs, once per ray
+        double ry = 1 / dy;
+        double rz = 1 / dz;
         int k = 0;
         while (k < count && max < ceiling) {
             int end = count;
             if (space != null) {
-                long span = space.span(x0 + k * dx, y0 + k * dy, z0 + k * dz, dx, dy, dz);
+                long span = space.span(x0 + k * dx, y0 + k * dy, z0 + k * dz, dx, dy, dz, rx, ry, rz);
                 end = (int) Math.min(count, (long) k + EmptySpace.run(span));
                 if (space.upper(EmptySpace.brick(span)) <= max) {
                     k = end;

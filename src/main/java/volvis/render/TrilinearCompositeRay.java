@@ -117,12 +117,15 @@ final class TrilinearCompositeRay implements RayFunction {
         double g = 0;
         double b = 0;
         double opacity = 0;
+        double rx = 1 / dx; // reciprocals for the brick runs, once per ray
+        double ry = 1 / dy;
+        double rz = 1 / dz;
         int k = 0;
         while (k < count) {
             int end = count;
             if (space != null) {
                 // the run of samples in the current brick: skipped whole where its opacity is 0 throughout
-                long span = space.span(x0 + k * dx, y0 + k * dy, z0 + k * dz, dx, dy, dz);
+                long span = space.span(x0 + k * dx, y0 + k * dy, z0 + k * dz, dx, dy, dz, rx, ry, rz);
                 end = (int) Math.min(count, (long) k + EmptySpace.run(span));
                 if (!space.visible(EmptySpace.brick(span))) {
                     k = end;
@@ -146,7 +149,7 @@ final class TrilinearCompositeRay implements RayFunction {
                 int ix = Math.min((int) x, lastX);
                 int iy = Math.min((int) y, lastY);
                 int iz = Math.min((int) z, lastZ);
-                if (ix != cellX || iy != cellY || iz != cellZ) {
+                if (((ix ^ cellX) | (iy ^ cellY) | (iz ^ cellZ)) != 0) { // one branch, not three
                     load(ix, iy, iz);
                 }
                 if (cellTransparent) {

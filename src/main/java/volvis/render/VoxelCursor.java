@@ -25,6 +25,16 @@ final class VoxelCursor {
     private int cellX = -1;
     private int cellY = -1;
     private int cellZ = -1;
+    private int a000;
+    private int a100;
+    private int a010;
+    private int a110;
+    private int a001;
+    private int a101;
+    private int a011;
+    private int a111;
+    /** Whether v000 … v111 hold the current cell's corners (converted on the cell's first interpolation). */
+    private boolean cellConverted;
     private double v000;
     private double v100;
     private double v010;
@@ -92,7 +102,7 @@ final class VoxelCursor {
         int x0 = Math.min((int) x, lastX);
         int y0 = Math.min((int) y, lastY);
         int z0 = Math.min((int) z, lastZ);
-        if (x0 != cellX || y0 != cellY || z0 != cellZ) {
+        if (((x0 ^ cellX) | (y0 ^ cellY) | (z0 ^ cellZ)) != 0) { // one branch, not three
             load(x0, y0, z0);
         }
         return cellTransparent ? Double.NaN : interpolate(x - x0, y - y0, z - z0);
@@ -109,7 +119,7 @@ final class VoxelCursor {
         int x0 = Math.min((int) x, lastX);
         int y0 = Math.min((int) y, lastY);
         int z0 = Math.min((int) z, lastZ);
-        if (x0 != cellX || y0 != cellY || z0 != cellZ) {
+        if (((x0 ^ cellX) | (y0 ^ cellY) | (z0 ^ cellZ)) != 0) { // one branch, not three
             load(x0, y0, z0);
         }
         return interpolate(x - x0, y - y0, z - z0);
@@ -131,17 +141,22 @@ final class VoxelCursor {
             }
             return max;
         }
+        // x0 + k·dx is monotone in k (rounding included): with both ends of the run inside, no sample needs clamping
+        boolean clamp = !(inside(x0 + from * dx, y0 + from * dy, z0 + from * dz)
+                && inside(x0 + (to - 1) * dx, y0 + (to - 1) * dy, z0 + (to - 1) * dz));
         for (int k = from; k < to; k++) {
             double x = x0 + k * dx;
             double y = y0 + k * dy;
             double z = z0 + k * dz;
-            x = x < 0 ? 0 : (x > maxX ? maxX : x);
-            y = y < 0 ? 0 : (y > maxY ? maxY : y);
-            z = z < 0 ? 0 : (z > maxZ ? maxZ : z);
+            if (clamp) {
+                x = x < 0 ? 0 : (x > maxX ? maxX : x);
+                y = y < 0 ? 0 : (y > maxY ? maxY : y);
+                z = z < 0 ? 0 : (z > maxZ ? maxZ : z);
+            }
             int ix = Math.min((int) x, lastX);
             int iy = Math.min((int) y, lastY);
             int iz = Math.min((int) z, lastZ);
-            if (ix != cellX || iy != cellY || iz != cellZ) {
+            if (((ix ^ cellX) | (iy ^ cellY) | (iz ^ cellZ)) != 0) { // one branch, not three
                 load(ix, iy, iz);
             }
             if (cellMax <= max) {
@@ -155,7 +170,14 @@ final class VoxelCursor {
         return max;
     }
 
+    private boolean inside(double x, double y, double z) {
+        return x >= 0 && x <= maxX && y >= 0 && y <= maxY && z >= 0 && z <= maxZ;
+    }
+
     private double interpolate(double fx, double fy, double fz) {
+        if (!cellConverted) {
+            convert();
+        }
         double c00 = lerp(v000, v100, fx);
         double c10 = lerp(v010, v110, fx);
         double c01 = lerp(v001, v101, fx);
@@ -163,6 +185,7 @@ final class VoxelCursor {
         return lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz);
     }
 
+    /** Reads the cell's corners as integers and its bounds; they become doubles only if a sample interpolates. */
     private void load(int x0, int y0, int z0) {
         cellX = x0;
         cellY = y0;
@@ -177,21 +200,35 @@ final class VoxelCursor {
         int i10 = by + az;
         int i01 = ay + bz;
         int i11 = by + bz;
-        v000 = voxel(i00 + ax);
-        v100 = voxel(i00 + bx);
-        v010 = voxel(i10 + ax);
-        v110 = voxel(i10 + bx);
-        v001 = voxel(i01 + ax);
-        v101 = voxel(i01 + bx);
-        v011 = voxel(i11 + ax);
-        v111 = voxel(i11 + bx);
-        cellMax = Math.max(Math.max(Math.max(v000, v100), Math.max(v010, v110)),
-                Math.max(Math.max(v001, v101), Math.max(v011, v111)));
+        a000 = voxel(i00 + ax);
+        a100 = voxel(i00 + bx);
+        a010 = voxel(i10 + ax);
+        a110 = voxel(i10 + bx);
+        a001 = voxel(i01 + ax);
+        a101 = voxel(i01 + bx);
+        a011 = voxel(i11 + ax);
+        a111 = voxel(i11 + bx);
+        cellConverted = false;
+        int max = Math.max(Math.max(Math.max(a000, a100), Math.max(a010, a110)),
+                Math.max(Math.max(a001, a101), Math.max(a011, a111)));
+        cellMax = max;
         if (classifier != null) {
-            double cellMin = Math.min(Math.min(Math.min(v000, v100), Math.min(v010, v110)),
-                    Math.min(Math.min(v001, v101), Math.min(v011, v111)));
-            cellTransparent = classifier.transparent(cellMin, cellMax);
+            int min = Math.min(Math.min(Math.min(a000, a100), Math.min(a010, a110)),
+                    Math.min(Math.min(a001, a101), Math.min(a011, a111)));
+            cellTransparent = classifier.transparent(min, max);
         }
+    }
+
+    private void convert() {
+        v000 = a000;
+        v100 = a100;
+        v010 = a010;
+        v110 = a110;
+        v001 = a001;
+        v101 = a101;
+        v011 = a011;
+        v111 = a111;
+        cellConverted = true;
     }
 
     /** The unsigned voxel at a bricked index (the test is on a final field: perfectly predicted). */

@@ -82,6 +82,46 @@ class EmptySpaceTest {
     }
 
     @Test
+    void runsEndAtTheFaceNotAStepBeforeIt() {
+        Volume v = Volume.ofBytes("v", new int[] {40, 30, 20}, new double[] {1, 1, 1}, new byte[40 * 30 * 20]);
+        EmptySpace space = EmptySpace.bounds(v, Filter.TRILINEAR);
+        Random random = new Random(9);
+        for (int n = 0; n < 20000; n++) {
+            // starts on and next to brick faces, steps from tiny to large, some axes still
+            double x = n % 4 == 0 ? 8 * (1 + random.nextInt(4)) - 1e-12 * random.nextInt(3) : random.nextDouble() * 39;
+            double y = n % 5 == 0 ? 8 * (1 + random.nextInt(3)) : random.nextDouble() * 29;
+            double z = random.nextDouble() * 19;
+            double scale = Math.pow(10, -random.nextInt(9));
+            double dx = (random.nextDouble() - 0.5) * scale * (n % 7 == 0 ? 0 : 1);
+            double dy = (random.nextDouble() - 0.5) * (n % 3 == 0 ? 1e-9 : 1);
+            double dz = (random.nextDouble() - 0.5) * 0.3;
+            long span = space.span(x, y, z, dx, dy, dz);
+            int run = EmptySpace.run(span);
+            int brick = EmptySpace.brick(span);
+            // every sample of the run, computed as the renderers compute it, is in the run's brick
+            for (int m : new int[] {0, run / 2, run - 1}) {
+                assertEquals(brick, EmptySpace.brick(space.span(x + m * dx, y + m * dy, z + m * dz, dx, dy, dz)),
+                        "sample " + m + " of a run of " + run + " from " + x + "," + y + "," + z);
+            }
+            // and the run is not short: the sample after it is beyond the face (or within the margin of it)
+            double px = x + run * dx;
+            double py = y + run * dy;
+            double pz = z + run * dz;
+            boolean inside = px >= 0 && px <= 39 && py >= 0 && py <= 29 && pz >= 0 && pz <= 19;
+            if (inside && run < Integer.MAX_VALUE) {
+                boolean onFace = nearFace(px) || nearFace(py) || nearFace(pz);
+                assertTrue(brick != EmptySpace.brick(space.span(px, py, pz, dx, dy, dz)) || onFace,
+                        "run of " + run + " from " + x + "," + y + "," + z + " ends before the brick's face");
+            }
+        }
+    }
+
+    /** Whether coordinate c lies within twice the margin of a brick face (a multiple of 8). */
+    private static boolean nearFace(double c) {
+        return Math.abs(c - 8 * Math.rint(c / 8)) <= 2 * EmptySpace.FACE_MARGIN + 1e-12;
+    }
+
+    @Test
     void skippingLeavesEveryModeUnchangedOnARealCt() throws IOException {
         Assumptions.assumeTrue(Files.isRegularFile(CT), "shared datasets absent");
         Volume ct = VolumeIO.read(CT).withSpacing(new double[] {1.40625, 1.40625, 2.5});
