@@ -29,6 +29,12 @@ final class EmptySpace {
     private final double[] lower;
     private final double[] upper;
     private final boolean[] visible; // null: decided by the caller (MIP)
+    /**
+     * Per brick, its chessboard distance (in bricks, at most {@link #MAX_CLEARANCE}) to the nearest visible
+     * brick: 0 for a visible brick, d ≥ 1 when every brick within d − 1 of it is invisible too, so that a
+     * ray may skip the whole (2d − 1)³ cube of bricks around it at once. Null with {@link #visible}.
+     */
+    private final byte[] clearance;
     private final int maxX;
     private final int maxY;
     private final int maxZ;
@@ -43,6 +49,7 @@ final class EmptySpace {
         this.lower = e.lower;
         this.upper = e.upper;
         this.visible = visible;
+        this.clearance = clearance(visible, e.bricks.bricksX(), e.bricks.bricksY(), e.bricks.bricksZ());
         this.maxX = e.maxX;
         this.maxY = e.maxY;
         this.maxZ = e.maxZ;
@@ -58,6 +65,7 @@ final class EmptySpace {
         this.lower = lower;
         this.upper = upper;
         this.visible = visible;
+        this.clearance = visible == null ? null : clearance(visible, bricks.bricksX(), bricks.bricksY(), bricks.bricksZ());
         this.maxX = v.dimX() - 1;
         this.maxY = v.dimY() - 1;
         this.maxZ = v.dimZ() - 1;
@@ -106,6 +114,61 @@ final class EmptySpace {
         return new EmptySpace(this, vis);
     }
 
+    /** The largest clearance recorded (a byte; beyond it a ray simply takes another run). */
+    static final int MAX_CLEARANCE = 100;
+
+    /**
+     * The chessboard distance transform of the visible bricks: two passes of the 3×3×3 chamfer with unit
+     * weights, which is exact for the L∞ distance; capped at {@link #MAX_CLEARANCE}.
+     */
+    static byte[] clearance(boolean[] visible, int nx, int ny, int nz) {
+        int[] d = new int[visible.length];
+        for (int i = 0; i < d.length; i++) {
+            d[i] = visible[i] ? 0 : MAX_CLEARANCE;
+        }
+        for (int pass = 0; pass < 2; pass++) {
+            boolean forward = pass == 0;
+            for (int zi = 0; zi < nz; zi++) {
+                int z = forward ? zi : nz - 1 - zi;
+                for (int yi = 0; yi < ny; yi++) {
+                    int y = forward ? yi : ny - 1 - yi;
+                    for (int xi = 0; xi < nx; xi++) {
+                        int x = forward ? xi : nx - 1 - xi;
+                        int i = x + nx * (y + ny * z);
+                        int best = d[i];
+                        // the 13 neighbours already visited in this pass's order
+                        for (int c = -1; c <= 0; c++) {
+                            for (int b = -1; b <= 1; b++) {
+                                for (int a = -1; a <= 1; a++) {
+                                    if (c == 0 && (b > 0 || (b == 0 && a >= 0))) {
+                                        continue;
+                                    }
+                                    int qx = forward ? x + a : x - a;
+                                    int qy = forward ? y + b : y - b;
+                                    int qz = forward ? z + c : z - c;
+                                    if (qx >= 0 && qx < nx && qy >= 0 && qy < ny && qz >= 0 && qz < nz) {
+                                        best = Math.min(best, d[qx + nx * (qy + ny * qz)] + 1);
+                                    }
+                                }
+                            }
+                        }
+                        d[i] = best;
+                    }
+                }
+            }
+        }
+        byte[] out = new byte[d.length];
+        for (int i = 0; i < d.length; i++) {
+            out[i] = (byte) d[i];
+        }
+        return out;
+    }
+
+    /** The clearance of a brick (for tests). */
+    int clearance(int brick) {
+        return clearance[brick];
+    }
+
     BrickMinMax bricks() {
         return bricks;
     }
@@ -149,11 +212,14 @@ final class EmptySpace {
         int bx = Math.min((int) cx >> BrickMinMax.SHIFT, lastX);
         int by = Math.min((int) cy >> BrickMinMax.SHIFT, lastY);
         int bz = Math.min((int) cz >> BrickMinMax.SHIFT, lastZ);
-        double t = Math.min(exit(x, dx, rx, bx, lastX), Math.min(exit(y, dy, ry, by, lastY), exit(z, dz, rz, bz, lastZ)));
+        long brick = bx + (long) bricksX * by + (long) bricksXY * bz;
+        // an invisible brick: the run may cover the whole invisible cube of bricks around it
+        int reach = clearance == null ? 0 : Math.max(clearance[(int) brick] - 1, 0);
+        double t = Math.min(exit(x, dx, rx, bx, reach, lastX),
+                Math.min(exit(y, dy, ry, by, reach, lastY), exit(z, dz, rz, bz, reach, lastZ)));
         // samples m = 0 … run − 1 with m < t, i.e. at least FACE_MARGIN inside every face
         double n = Math.ceil(t);
         int run = n >= 1 ? (n < Integer.MAX_VALUE ? (int) n : Integer.MAX_VALUE) : 1;
-        long brick = bx + (long) bricksX * by + (long) bricksXY * bz;
         return brick << 32 | run;
     }
 
@@ -162,14 +228,17 @@ final class EmptySpace {
 
     /**
      * Steps until coordinate c moving by d (reciprocal r) per step comes within {@link #FACE_MARGIN} of the
-     * far face of brick b along one axis (infinite at the outer bricks, which have no far face inside).
+     * far face of the bricks b − reach … b + reach along one axis (infinite where that face would be the
+     * volume's own: the ray leaves the volume there).
      */
-    private static double exit(double c, double d, double r, int b, int last) {
+    private static double exit(double c, double d, double r, int b, int reach, int last) {
         if (d > 0) {
-            return b == last ? Double.POSITIVE_INFINITY : ((b + 1) * BrickMinMax.SIDE - FACE_MARGIN - c) * r;
+            int far = b + reach;
+            return far >= last ? Double.POSITIVE_INFINITY : ((far + 1) * BrickMinMax.SIDE - FACE_MARGIN - c) * r;
         }
         if (d < 0) {
-            return b == 0 ? Double.POSITIVE_INFINITY : (b * BrickMinMax.SIDE + FACE_MARGIN - c) * r;
+            int near = b - reach;
+            return near <= 0 ? Double.POSITIVE_INFINITY : (near * BrickMinMax.SIDE + FACE_MARGIN - c) * r;
         }
         return Double.POSITIVE_INFINITY;
     }

@@ -116,6 +116,74 @@ class EmptySpaceTest {
         }
     }
 
+    @Test
+    void clearanceIsTheChessboardDistanceToTheNearestVisibleBrick() {
+        Random random = new Random(4);
+        int nx = 9;
+        int ny = 7;
+        int nz = 5;
+        boolean[] visible = new boolean[nx * ny * nz];
+        for (int i = 0; i < visible.length; i++) {
+            visible[i] = random.nextInt(40) == 0;
+        }
+        byte[] clearance = EmptySpace.clearance(visible, nx, ny, nz);
+        for (int i = 0; i < visible.length; i++) {
+            int best = EmptySpace.MAX_CLEARANCE;
+            for (int j = 0; j < visible.length; j++) {
+                if (visible[j]) {
+                    int d = Math.max(Math.abs(i % nx - j % nx), Math.max(Math.abs(i / nx % ny - j / nx % ny),
+                            Math.abs(i / (nx * ny) - j / (nx * ny))));
+                    best = Math.min(best, d);
+                }
+            }
+            assertEquals(best, clearance[i], "brick " + i);
+        }
+    }
+
+    @Test
+    void invisibleRunsCrossOnlyInvisibleBricks() {
+        Random random = new Random(12);
+        int[] dims = {70, 50, 41};
+        byte[] data = new byte[dims[0] * dims[1] * dims[2]];
+        for (int n = 0; n < 6; n++) { // a few small opaque blobs in empty space
+            int cx = random.nextInt(dims[0]);
+            int cy = random.nextInt(dims[1]);
+            int cz = random.nextInt(dims[2]);
+            data[cx + dims[0] * (cy + dims[1] * cz)] = (byte) 200;
+        }
+        Volume v = Volume.ofBytes("blobs", dims, new double[] {1, 1, 1}, data);
+        TransferTable table = TransferTable.build(tf(point(0, 0, 0, 0, 0), point(100, 1, 1, 1, 0), point(255, 1, 1, 1, 1)),
+                v.min(), v.max(), 1);
+        EmptySpace space = EmptySpace.bounds(v, Filter.TRILINEAR).visibleWhereOpaque(table);
+        assertTrue(space.invisibleCount() > 0);
+        int longRuns = 0;
+        for (int n = 0; n < 3000; n++) {
+            double x = random.nextDouble() * 69;
+            double y = random.nextDouble() * 49;
+            double z = random.nextDouble() * 40;
+            double dx = random.nextDouble() - 0.5;
+            double dy = random.nextDouble() - 0.5;
+            double dz = (random.nextDouble() - 0.5) * (n % 4 == 0 ? 0 : 1);
+            long span = space.span(x, y, z, dx, dy, dz);
+            if (space.visible(EmptySpace.brick(span))) {
+                continue;
+            }
+            int run = Math.min(EmptySpace.run(span), 2000);
+            for (int m = 0; m < run; m++) {
+                double px = x + m * dx;
+                double py = y + m * dy;
+                double pz = z + m * dz;
+                if (px < 0 || px > 69 || py < 0 || py > 49 || pz < 0 || pz > 40) {
+                    break; // past the volume: the ray has no such samples
+                }
+                int b = EmptySpace.brick(space.span(px, py, pz, dx, dy, dz));
+                assertTrue(!space.visible(b), "sample " + m + " of an invisible run of " + run + " is in visible brick " + b);
+            }
+            longRuns += space.clearance(EmptySpace.brick(span)) > 1 ? 1 : 0;
+        }
+        assertTrue(longRuns > 100, "cubes of several bricks must have been crossed: " + longRuns);
+    }
+
     /** Whether coordinate c lies within twice the margin of a brick face (a multiple of 8). */
     private static boolean nearFace(double c) {
         return Math.abs(c - 8 * Math.rint(c / 8)) <= 2 * EmptySpace.FACE_MARGIN + 1e-12;
