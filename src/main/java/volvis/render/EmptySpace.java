@@ -35,6 +35,8 @@ final class EmptySpace {
      * ray may skip the whole (2d − 1)³ cube of bricks around it at once. Null with {@link #visible}.
      */
     private final byte[] clearance;
+    /** Per brick, whether no sample in it can have opacity 0 (composite only; else null). */
+    private final boolean[] dense;
     private final int maxX;
     private final int maxY;
     private final int maxZ;
@@ -44,7 +46,8 @@ final class EmptySpace {
     private final int bricksX;
     private final int bricksXY;
 
-    private EmptySpace(EmptySpace e, boolean[] visible) {
+    private EmptySpace(EmptySpace e, boolean[] visible, boolean[] dense) {
+        this.dense = dense;
         this.bricks = e.bricks;
         this.lower = e.lower;
         this.upper = e.upper;
@@ -61,6 +64,7 @@ final class EmptySpace {
     }
 
     private EmptySpace(BrickMinMax bricks, double[] lower, double[] upper, boolean[] visible, Volume v) {
+        this.dense = null;
         this.bricks = bricks;
         this.lower = lower;
         this.upper = upper;
@@ -101,17 +105,50 @@ final class EmptySpace {
         return withVisible(vis);
     }
 
-    /** Visible bricks: those where the composite table has a non-zero opacity somewhere within the bounds. */
+    /** A brick is dense when at least this fraction of its voxels look visible (by its histogram). */
+    static final double DENSE_FRACTION = 0.5;
+
+    /**
+     * Visible bricks: those where the composite table has a non-zero opacity somewhere within the bounds;
+     * dense ones: those where most voxels fall in value bins the table shows ({@link #DENSE_FRACTION}).
+     */
     EmptySpace visibleWhereOpaque(TransferTable table) {
         boolean[] vis = new boolean[lower.length];
+        boolean[] full = new boolean[lower.length];
         for (int i = 0; i < vis.length; i++) {
             vis[i] = !table.transparent(lower[i], upper[i]);
+            full[i] = vis[i] && visibleShare(table, i) >= DENSE_FRACTION;
         }
-        return withVisible(vis);
+        return new EmptySpace(this, vis, full);
+    }
+
+    /** The share of brick i's voxels whose histogram bin the table shows, each bin weighed by its visible part. */
+    private double visibleShare(TransferTable table, int i) {
+        int lo = bricks.min(i);
+        double width = ((double) bricks.max(i) - lo + 1) / BrickMinMax.BINS;
+        double seen = 0;
+        int total = 0;
+        for (int bin = 0; bin < BrickMinMax.BINS; bin++) {
+            int n = bricks.binCount(i, bin);
+            if (n > 0) {
+                seen += n * table.opaqueFraction(lo + bin * width, lo + (bin + 1) * width - 1);
+                total += n;
+            }
+        }
+        return total == 0 ? 0 : seen / total;
     }
 
     private EmptySpace withVisible(boolean[] vis) {
-        return new EmptySpace(this, vis);
+        return new EmptySpace(this, vis, null);
+    }
+
+    /**
+     * Whether {@code brick} is dense (only after {@link #visibleWhereOpaque}): most of its voxels look
+     * visible, so a per-cell transparency test would rarely skip a sample there. A hint for speed only:
+     * skipping a transparent cell or compositing its samples (which add exactly nothing) give the same image.
+     */
+    boolean dense(int brick) {
+        return dense != null && dense[brick];
     }
 
     /** The largest clearance recorded (a byte; beyond it a ray simply takes another run). */

@@ -131,6 +131,19 @@ final class TransferTable {
         return intervals;
     }
 
+    /**
+     * The fraction of the table nodes that lookups over [from, to] interpolate whose α' is non-zero (0 for
+     * exact evaluation): how much of a value range is visible, as a cheap guess of how many samples are.
+     */
+    double opaqueFraction(double from, double to) {
+        if (table == null) {
+            return 0;
+        }
+        int i0 = node(from);
+        int i1 = Math.min(node(to) + 1, intervals);
+        return (opaqueBefore[i1 + 1] - opaqueBefore[i0]) / (double) (i1 + 1 - i0);
+    }
+
     /** The table node at or below {@code value}, clamped to 0 … intervals. */
     private int node(double value) {
         double x = (value - lo) * invDelta;

@@ -1,5 +1,8 @@
 package volvis.render;
 
+import java.lang.invoke.MethodHandles;
+import java.lang.invoke.VarHandle;
+import java.nio.ByteOrder;
 import volvis.volume.BrickedVoxels;
 import volvis.volume.GradientField;
 
@@ -8,24 +11,33 @@ import volvis.volume.GradientField;
  * 16-bit voxels, a tabulated transfer table, unshaded or shaded with trilinear gradients. It does what
  * {@link CompositeRay} does through {@link VoxelCursor}, {@link TransferTable#lookup} and
  * {@link Frame#shade}, with the same operations in the same order (so every pixel is bit-identical;
- * {@code TrilinearCompositeRayTest} compares the two), but per cell instead of per sample where it can:
+ * {@code TrilinearCompositeRayTest} compares the two), and less around them:
  * <ul>
- *   <li>the eight corners are read once per cell as integers, and the cell's transparency (the table
- *       gives α' = 0 on the corners' whole [min, max]) is two lookups by voxel value
- *       ({@link TransferTable.VoxelRanges}), before anything is converted to floating point;</li>
- *   <li>the four x differences of the cell are formed once, not at every sample in it;</li>
- *   <li>with shading, the cell's eight corner gradients are fetched once ({@link GradientField#cellCorners})
+ *   <li>in a brick where cells may be transparent, the current cell's corners are kept, read once as
+ *       integers, and the cell is skipped when the table gives α' = 0 on its whole [min, max] (two
+ *       lookups by voxel value, {@link TransferTable.VoxelRanges}), before anything becomes floating point;</li>
+ *   <li>in a dense brick (α' > 0 on most of its value range, {@link EmptySpace#dense}) few cells could be
+ *       skipped, so the corners are read at every sample without branches (two bytes per read for 8-bit
+ *       voxels): measured faster there than keeping the cell, whose test mispredicts about every other
+ *       sample; a transparent sample there is composited with weight 0, which adds exactly nothing;</li>
+ *   <li>with shading, a cell's eight corner gradients are fetched once ({@link GradientField#cellCorners})
  *       and only when a visible sample needs them, and share the sample's cell and fractions;</li>
- *   <li>the table lookup and compositing work on locals: no scratch arrays, no calls per sample.</li>
+ *   <li>clamping is decided per brick run, and the table lookup and compositing work on locals.</li>
  * </ul>
  * Mutable per-ray state: one instance per worker thread.
  */
 final class TrilinearCompositeRay implements RayFunction {
     private final byte[] bytes;
     private final short[] shorts;
+    private static final VarHandle PAIR = MethodHandles.byteArrayViewVarHandle(short[].class, ByteOrder.LITTLE_ENDIAN);
+
     private final int[] xOffset;
     private final int[] yOffset;
     private final int[] zOffset;
+    /** Whether the voxels are in the volume's x-fastest layout (the dense path addresses them directly). */
+    private final boolean linear;
+    private final int strideY;
+    private final int strideZ;
     private final int maxX;
     private final int maxY;
     private final int maxZ;
@@ -59,7 +71,10 @@ final class TrilinearCompositeRay implements RayFunction {
     private int cellY = -1;
     private int cellZ = -1;
     private boolean cellTransparent;
-    private boolean cellGradients;
+    // the cell whose corner gradients are in gradientCorners
+    private int gradientX = -1;
+    private int gradientY = -1;
+    private int gradientZ = -1;
     private double v00;
     private double d00;
     private double v10;
@@ -86,6 +101,9 @@ final class TrilinearCompositeRay implements RayFunction {
         this.xOffset = voxels.xOffsets();
         this.yOffset = voxels.yOffsets();
         this.zOffset = voxels.zOffsets();
+        this.linear = voxels.isLinear() && frame.volume.dimX() > 1 && frame.volume.dimY() > 1 && frame.volume.dimZ() > 1;
+        this.strideY = frame.volume.dimX();
+        this.strideZ = frame.volume.dimX() * frame.volume.dimY();
         this.maxX = frame.volume.dimX() - 1;
         this.maxY = frame.volume.dimY() - 1;
         this.maxZ = frame.volume.dimZ() - 1;
@@ -123,14 +141,17 @@ final class TrilinearCompositeRay implements RayFunction {
         int k = 0;
         while (k < count) {
             int end = count;
+            boolean dense = false;
             if (space != null) {
                 // the run of samples in the current brick: skipped whole where its opacity is 0 throughout
                 long span = space.span(x0 + k * dx, y0 + k * dy, z0 + k * dz, dx, dy, dz, rx, ry, rz);
                 end = (int) Math.min(count, (long) k + EmptySpace.run(span));
-                if (!space.visible(EmptySpace.brick(span))) {
+                int brick = EmptySpace.brick(span);
+                if (!space.visible(brick)) {
                     k = end;
                     continue;
                 }
+                dense = linear && !shading && space.dense(brick);
             }
             // x0 + k·dx is monotone in k (rounding included), so a run whose first and last samples lie in
             // the volume needs no clamping at all: the test is per run, not per sample
@@ -149,19 +170,50 @@ final class TrilinearCompositeRay implements RayFunction {
                 int ix = Math.min((int) x, lastX);
                 int iy = Math.min((int) y, lastY);
                 int iz = Math.min((int) z, lastZ);
-                if (((ix ^ cellX) | (iy ^ cellY) | (iz ^ cellZ)) != 0) { // one branch, not three
-                    load(ix, iy, iz);
+                double fx;
+                double c00;
+                double c10;
+                double c01;
+                double c11;
+                if (dense) {
+                    // most cells here are visible: read the corners at every sample, without branches
+                    fx = x - ix;
+                    int i00 = ix + strideY * iy + strideZ * iz;
+                    int i10 = i00 + strideY;
+                    int i01 = i00 + strideZ;
+                    int i11 = i10 + strideZ;
+                    if (bytes != null) {
+                        // x and x + 1 in one little-endian 16-bit read
+                        int p00 = (short) PAIR.get(bytes, i00);
+                        int p10 = (short) PAIR.get(bytes, i10);
+                        int p01 = (short) PAIR.get(bytes, i01);
+                        int p11 = (short) PAIR.get(bytes, i11);
+                        c00 = lerp(p00 & 0xFF, (p00 >> 8) & 0xFF, fx);
+                        c10 = lerp(p10 & 0xFF, (p10 >> 8) & 0xFF, fx);
+                        c01 = lerp(p01 & 0xFF, (p01 >> 8) & 0xFF, fx);
+                        c11 = lerp(p11 & 0xFF, (p11 >> 8) & 0xFF, fx);
+                    } else {
+                        c00 = lerp(shorts[i00] & 0xFFFF, shorts[i00 + 1] & 0xFFFF, fx);
+                        c10 = lerp(shorts[i10] & 0xFFFF, shorts[i10 + 1] & 0xFFFF, fx);
+                        c01 = lerp(shorts[i01] & 0xFFFF, shorts[i01 + 1] & 0xFFFF, fx);
+                        c11 = lerp(shorts[i11] & 0xFFFF, shorts[i11 + 1] & 0xFFFF, fx);
+                    }
+                } else {
+                    // many cells may be transparent: keep the current cell, and skip it when it is
+                    if (((ix ^ cellX) | (iy ^ cellY) | (iz ^ cellZ)) != 0) { // one branch, not three
+                        load(ix, iy, iz);
+                    }
+                    if (cellTransparent) {
+                        continue;
+                    }
+                    fx = x - ix;
+                    c00 = v00 + d00 * fx;
+                    c10 = v10 + d10 * fx;
+                    c01 = v01 + d01 * fx;
+                    c11 = v11 + d11 * fx;
                 }
-                if (cellTransparent) {
-                    continue;
-                }
-                double fx = x - ix;
                 double fy = y - iy;
                 double fz = z - iz;
-                double c00 = v00 + d00 * fx;
-                double c10 = v10 + d10 * fx;
-                double c01 = v01 + d01 * fx;
-                double c11 = v11 + d11 * fx;
                 double c0 = c00 + (c10 - c00) * fy;
                 double c1 = c01 + (c11 - c01) * fy;
                 double value = c0 + (c1 - c0) * fz;
@@ -192,6 +244,7 @@ final class TrilinearCompositeRay implements RayFunction {
                     green = c[1];
                     blue = c[2];
                 }
+                // unshaded, α' = 0 adds exactly nothing (weight 0, colours finite): no branch on it
                 double weight = (1 - opacity) * alpha;
                 r += weight * red;
                 g += weight * green;
@@ -209,6 +262,11 @@ final class TrilinearCompositeRay implements RayFunction {
         rgb[2] = b + rest * bgB;
     }
 
+    /** a + (b − a)·t, the samplers' lerp (the integer difference is exact, as theirs in double). */
+    private static double lerp(int a, int b, double t) {
+        return a + (double) (b - a) * t;
+    }
+
     private boolean inside(double x, double y, double z) {
         return x >= 0 && x <= maxX && y >= 0 && y <= maxY && z >= 0 && z <= maxZ;
     }
@@ -218,7 +276,6 @@ final class TrilinearCompositeRay implements RayFunction {
         cellX = ix;
         cellY = iy;
         cellZ = iz;
-        cellGradients = false;
         int ax = xOffset[ix];
         int bx = xOffset[ix < maxX ? ix + 1 : ix];
         int ay = yOffset[iy];
@@ -259,9 +316,11 @@ final class TrilinearCompositeRay implements RayFunction {
     /** Shades rgb as {@link Frame#shade} does, with the gradient interpolated in the current cell. */
     private void shade(int ix, int iy, int iz, double fx, double fy, double fz, double[] rgb) {
         double[] corners = gradientCorners;
-        if (!cellGradients) {
+        if (((ix ^ gradientX) | (iy ^ gradientY) | (iz ^ gradientZ)) != 0) {
             gradients.cellCorners(ix, iy, iz, corners);
-            cellGradients = true;
+            gradientX = ix;
+            gradientY = iy;
+            gradientZ = iz;
         }
         double gx = GradientField.interpolateCell(corners, 0, fx, fy, fz);
         double gy = GradientField.interpolateCell(corners, 1, fx, fy, fz);

@@ -8,13 +8,17 @@ import java.util.stream.IntStream;
  * floor(x) lies in [SIDE·b, SIDE·b + SIDE − 1]; the last cell index dim − 1 belongs to the last brick), and
  * each brick records the range over voxels [SIDE·b − pad, SIDE·b + SIDE + pad] (clamped to the grid).
  * With pad = 0 that covers nearest (floor(x + 0.5) ≤ floor(x) + 1) and trilinear (floor(x), floor(x) + 1);
- * with pad = 1 the 4×4×4 cubic kernels. Built in one parallel pass; obtain it through
- * {@link Volume#bricks(Filter)}, which builds it once per volume and padding.
+ * with pad = 1 the 4×4×4 cubic kernels. Each brick also keeps a coarse histogram of those voxels
+ * ({@link #BINS} equal bins over its own [min, max]), for guesses of how much of a brick a classification
+ * shows. Built in one parallel pass; obtain it through {@link Volume#bricks(Filter)}, which builds it once
+ * per volume and padding.
  */
 public final class BrickMinMax {
     /** Brick side in cells (a power of two: the brick of a cell is a shift). */
     public static final int SIDE = 8;
     public static final int SHIFT = 3;
+    /** Histogram bins per brick. */
+    public static final int BINS = 8;
 
     private final int bricksX;
     private final int bricksY;
@@ -22,8 +26,10 @@ public final class BrickMinMax {
     private final int pad;
     private final int[] min;
     private final int[] max;
+    private final short[] histogram; // BINS counts per brick
 
-    private BrickMinMax(int bricksX, int bricksY, int bricksZ, int pad, int[] min, int[] max) {
+    private BrickMinMax(int bricksX, int bricksY, int bricksZ, int pad, int[] min, int[] max, short[] histogram) {
+        this.histogram = histogram;
         this.bricksX = bricksX;
         this.bricksY = bricksY;
         this.bricksZ = bricksZ;
@@ -47,6 +53,7 @@ public final class BrickMinMax {
         int nz = bricks(v.dimZ());
         int[] min = new int[nx * ny * nz];
         int[] max = new int[nx * ny * nz];
+        short[] histogram = new short[BINS * nx * ny * nz];
         IntStream.range(0, nz).parallel().forEach(bz -> {
             for (int by = 0; by < ny; by++) {
                 for (int bx = 0; bx < nx; bx++) {
@@ -71,10 +78,19 @@ public final class BrickMinMax {
                     int b = bx + nx * (by + ny * bz);
                     min[b] = lo;
                     max[b] = hi;
+                    long range = (long) hi - lo + 1;
+                    for (int z = z0; z <= z1; z++) {
+                        for (int y = y0; y <= y1; y++) {
+                            int row = v.index(0, y, z);
+                            for (int x = x0; x <= x1; x++) {
+                                histogram[BINS * b + (int) ((v.value(row + x) - lo) * (long) BINS / range)]++;
+                            }
+                        }
+                    }
                 }
             }
         });
-        return new BrickMinMax(nx, ny, nz, pad, min, max);
+        return new BrickMinMax(nx, ny, nz, pad, min, max, histogram);
     }
 
     /** Bricks along an axis of {@code dim} voxels: cell indices 0 … dim − 1 (the last one at the border). */
@@ -115,5 +131,13 @@ public final class BrickMinMax {
     /** The largest voxel value read for points in brick {@code b}. */
     public int max(int b) {
         return max[b];
+    }
+
+    /**
+     * How many of the voxels read for brick {@code b} fall in histogram bin {@code bin}: values v with
+     * floor((v − min)·BINS / (max − min + 1)) = bin. At most 10³ voxels per brick, so a short holds it.
+     */
+    public int binCount(int b, int bin) {
+        return histogram[BINS * b + bin];
     }
 }

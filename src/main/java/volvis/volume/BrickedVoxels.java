@@ -81,6 +81,14 @@ public final class BrickedVoxels {
     }
 
     /** The bricked 8-bit values (read with {@code & 0xFF}), or null for 16-bit volumes. Do not modify. */
+    /** Whether this is the volume's own x-fastest layout ({@link #linear}): voxel (x, y, z) at x + nx·(y + ny·z). */
+    public boolean isLinear() {
+        int nx = xOffset.length;
+        int ny = yOffset.length;
+        return (nx < 2 || xOffset[1] == 1) && (ny < 2 || yOffset[1] == nx)
+                && (zOffset.length < 2 || zOffset[1] == nx * ny);
+    }
+
     public byte[] bytes() {
         return bytes;
     }

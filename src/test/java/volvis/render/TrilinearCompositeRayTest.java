@@ -45,6 +45,8 @@ class TrilinearCompositeRayTest {
             compared += compareOn(v, random, 6, 36);
         }
         assertTrue(compared > 20000, "too few visible rays compared: " + compared);
+        // both paths of the loop ran: bricks read per sample (dense) and per kept cell (mixed)
+        assertTrue(denseBricks > 0 && mixedBricks > 0, "dense " + denseBricks + ", mixed " + mixedBricks);
     }
 
     @Test
@@ -74,7 +76,7 @@ class TrilinearCompositeRayTest {
     }
 
     /** Compares both loops on random scenes over {@code v}; returns the number of rays that hit something visible. */
-    private static int compareOn(Volume v, Random random, int trials, int size) {
+    private int compareOn(Volume v, Random random, int trials, int size) {
         ShadingModel[] models = ShadingModel.values();
         int visible = 0;
         for (int trial = 0; trial < trials; trial++) {
@@ -102,6 +104,7 @@ class TrilinearCompositeRayTest {
             for (GradientField gradients : fields) {
                 for (boolean skipping : new boolean[] {true, false}) {
                     Frame frame = frame(s, options, v, gradients, skipping);
+                    countBricks(frame.emptySpace);
                     assertTrue(frame.transferTable.tabulated(), "test TFs must tabulate");
                     assertTrue(TrilinearCompositeRay.applies(frame));
                     visible += compareRays(frame, model + " trial " + trial + " skipping " + skipping
@@ -110,6 +113,16 @@ class TrilinearCompositeRayTest {
             }
         }
         return visible;
+    }
+
+    private int denseBricks;
+    private int mixedBricks;
+
+    private void countBricks(EmptySpace space) {
+        for (int i = 0; space != null && i < space.bricks().count(); i++) {
+            denseBricks += space.visible(i) && space.dense(i) ? 1 : 0;
+            mixedBricks += space.visible(i) && !space.dense(i) ? 1 : 0;
+        }
     }
 
     private static Frame frame(Scene s, RenderOptions options, Volume v, GradientField gradients, boolean skipping) {

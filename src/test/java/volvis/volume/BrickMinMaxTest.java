@@ -5,7 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import java.util.Random;
 import org.junit.jupiter.api.Test;
 
-/** The brick table against a brute-force scan of each brick's voxel range. */
+/** The brick table (ranges and histograms) against a brute-force scan of each brick's voxels. */
 class BrickMinMaxTest {
 
     @Test
@@ -58,5 +58,37 @@ class BrickMinMaxTest {
         assertEquals(1, v.bricks(Filter.TRICUBIC).pad());
         assertEquals(trilinear, v.bricks(Filter.NEAREST));
         assertEquals(trilinear, v.withSpacing(new double[] {1, 2, 3}).bricks(Filter.TRILINEAR));
+    }
+
+    @Test
+    void histogramsCountEveryVoxelOfTheBrickInItsBin() {
+        Random random = new Random(17);
+        int[] dims = {21, 10, 9};
+        byte[] data = new byte[dims[0] * dims[1] * dims[2]];
+        for (int i = 0; i < data.length; i++) {
+            data[i] = (byte) (random.nextInt(5) == 0 ? random.nextInt(256) : 40 + random.nextInt(3));
+        }
+        Volume v = Volume.ofBytes("random", dims, new double[] {1, 1, 1}, data);
+        for (int pad = 0; pad <= 1; pad++) {
+            BrickMinMax b = BrickMinMax.compute(v, pad);
+            for (int brick = 0; brick < b.count(); brick++) {
+                int bx = brick % b.bricksX();
+                int by = brick / b.bricksX() % b.bricksY();
+                int bz = brick / (b.bricksX() * b.bricksY());
+                int[] expected = new int[BrickMinMax.BINS];
+                int lo = b.min(brick);
+                int range = b.max(brick) - lo + 1;
+                for (int z = Math.max(8 * bz - pad, 0); z <= Math.min(8 * bz + 8 + pad, dims[2] - 1); z++) {
+                    for (int y = Math.max(8 * by - pad, 0); y <= Math.min(8 * by + 8 + pad, dims[1] - 1); y++) {
+                        for (int x = Math.max(8 * bx - pad, 0); x <= Math.min(8 * bx + 8 + pad, dims[0] - 1); x++) {
+                            expected[(v.value(x, y, z) - lo) * BrickMinMax.BINS / range]++;
+                        }
+                    }
+                }
+                for (int bin = 0; bin < BrickMinMax.BINS; bin++) {
+                    assertEquals(expected[bin], b.binCount(brick, bin), "brick " + brick + " bin " + bin + " pad " + pad);
+                }
+            }
+        }
     }
 }
