@@ -5,13 +5,13 @@ import java.util.List;
 /**
  * A transfer function with SCENE.md's opacity correction α' = 1 − (1 − α)^p (p = step / h0) baked in,
  * for the value range a frame's samples can take (every filter keeps samples inside the volume's
- * [min, max]). It is a uniform table with linear interpolation when one of at most {@link #MAX_INTERVALS}
- * intervals keeps every channel within {@link #MAX_ERROR} of the exact value, else exact evaluation.
+ * [min, max]). It is a uniform table with linear interpolation (nodes on a power-of-two grid, so that
+ * whole-number control points fall on nodes) when at most {@link #MAX_INTERVALS} intervals keep every
+ * channel within {@link #MAX_ERROR} of the exact value, else exact evaluation.
  *
- * <p>The bound is checked, not hoped for: within one interval each channel is monotone between the
- * interval's ends and the control points inside it (linear pieces, and α ↦ α' is monotone), so the
- * interpolated value and the exact one both lie in the range spanned by those nodes; the table is used
- * only where that range is below the bound in every interval. Immutable and thread-safe.
+ * <p>The bound is proved per interval, not hoped for (see {@link #intervalError}): by the range the channel
+ * spans there, or by the interpolation error of a function that is linear or of one-signed curvature between
+ * control points. Immutable and thread-safe.
  */
 final class TransferTable {
     /** SCENE.md allows a table whose error stays below 1/1024; the check keeps it below half of that. */
@@ -20,6 +20,8 @@ final class TransferTable {
 
     private final TransferFunction tf;
     private final double lo;
+    /** The value of node 0 (at or below lo; node i is at origin + i·spacing). */
+    private final double origin;
     private final double hi;
     private final double exponent;
     private final float[] table;    // r, g, b, α' per node, or null: exact evaluation
@@ -30,14 +32,16 @@ final class TransferTable {
     /** {@link #interpolationNodes}, made on first use (a benign race: every thread makes the same array). */
     private volatile double[] interpolationNodes;
 
-    private TransferTable(TransferFunction tf, double lo, double hi, double exponent, float[] table, int intervals) {
+    private TransferTable(TransferFunction tf, double lo, double hi, double exponent, float[] table, int intervals,
+                          double origin, double spacing) {
         this.tf = tf;
         this.lo = lo;
+        this.origin = origin;
         this.hi = hi;
         this.exponent = exponent;
         this.table = table;
         this.intervals = intervals;
-        this.invDelta = table == null || hi <= lo ? 0 : intervals / (hi - lo);
+        this.invDelta = table == null ? 0 : 1 / spacing;
         this.opaqueBefore = table == null ? null : new int[intervals + 2];
         for (int i = 0; table != null && i <= intervals; i++) {
             opaqueBefore[i + 1] = opaqueBefore[i] + (table[4 * i + 3] != 0 ? 1 : 0);
@@ -117,9 +121,9 @@ final class TransferTable {
         return n;
     }
 
-    /** The value of node 0: a lookup's position is (value − lo)·invDelta. */
-    double lo() {
-        return lo;
+    /** The value of node 0: a lookup's position is (value − origin)·invDelta. */
+    double origin() {
+        return origin;
     }
 
     double invDelta() {
@@ -146,25 +150,34 @@ final class TransferTable {
 
     /** The table node at or below {@code value}, clamped to 0 … intervals. */
     private int node(double value) {
-        double x = (value - lo) * invDelta;
+        double x = (value - origin) * invDelta;
         return x > 0 ? (x < intervals ? (int) x : intervals) : 0;
     }
 
-    /** The table for {@code tf} over values [lo, hi] with opacity exponent p = step / h0. */
+    /**
+     * The table for {@code tf} over values [lo, hi] with opacity exponent p = step / h0. Nodes lie on a grid of
+     * power-of-two spacing from floor(lo), so that whole-number control points fall on nodes once the spacing
+     * is 1 or finer (then colours, linear between control points, are interpolated exactly); the coarsest
+     * spacing whose every interval passes {@link #intervalError} wins.
+     */
     static TransferTable build(TransferFunction tf, double lo, double hi, double exponent) {
         if (!(hi > lo)) {
-            return new TransferTable(tf, lo, hi, exponent, null, 0);
+            return new TransferTable(tf, lo, hi, exponent, null, 0, lo, 1);
         }
-        int n = initialIntervals(tf, lo, hi, exponent);
+        double origin = Math.floor(lo);
+        double spacing = Math.scalb(1.0, Math.getExponent((hi - origin) / 64)); // about 64 intervals or more
         double[] node = new double[4];
-        while (n <= MAX_INTERVALS) {
-            float[] t = tabulate(tf, lo, hi, exponent, n, node);
-            if (t != null) {
-                return new TransferTable(tf, lo, hi, exponent, t, n);
+        while (true) {
+            long n = (long) Math.ceil((hi - origin) / spacing);
+            if (n > MAX_INTERVALS) {
+                return new TransferTable(tf, lo, hi, exponent, null, 0, lo, 1);
             }
-            n *= 2;
+            float[] t = tabulate(tf, origin, spacing, (int) n, exponent, node);
+            if (t != null) {
+                return new TransferTable(tf, lo, hi, exponent, t, (int) n, origin, spacing);
+            }
+            spacing /= 2;
         }
-        return new TransferTable(tf, lo, hi, exponent, null, 0);
     }
 
     /** Whether this table is the one {@link #build} would make for these arguments. */
@@ -183,7 +196,7 @@ final class TransferTable {
             evaluateExact(tf, exponent, value, rgba);
             return;
         }
-        double x = (value - lo) * invDelta;
+        double x = (value - origin) * invDelta;
         x = x > 0 ? (x < intervals ? x : intervals) : 0; // also maps NaN to the first node
         int i = (int) x;
         if (i == intervals) {
@@ -221,63 +234,115 @@ final class TransferTable {
         return 1 - Math.pow(1 - alpha, exponent);
     }
 
-    /** A first guess from the steepest segment; the check in {@link #tabulate} decides. */
-    private static int initialIntervals(TransferFunction tf, double lo, double hi, double exponent) {
-        List<ControlPoint> p = tf.points();
-        double steepest = 0;
-        for (int i = 1; i < p.size(); i++) {
-            ControlPoint a = p.get(i - 1);
-            ControlPoint b = p.get(i);
-            double change = Math.max(Math.abs(b.opacity() - a.opacity()) * Math.max(exponent, 1),
-                    Math.max(Math.abs(b.color().r() - a.color().r()),
-                            Math.max(Math.abs(b.color().g() - a.color().g()), Math.abs(b.color().b() - a.color().b()))));
-            steepest = Math.max(steepest, change / (b.value() - a.value()));
-        }
-        double guess = Math.ceil((hi - lo) * steepest / MAX_ERROR);
-        int n = 64;
-        while (n < guess && n < MAX_INTERVALS) {
-            n *= 2;
-        }
-        return n;
-    }
-
-    /** The table with n intervals, or null when some interval breaks the error bound. */
-    private static float[] tabulate(TransferFunction tf, double lo, double hi, double exponent, int n, double[] node) {
+    /** The nodes origin + i·spacing, i = 0 … n, or null when some interval's error may exceed MAX_ERROR. */
+    private static float[] tabulate(TransferFunction tf, double origin, double spacing, int n, double exponent,
+                                    double[] node) {
         float[] t = new float[4 * (n + 1)];
-        double delta = (hi - lo) / n;
         for (int i = 0; i <= n; i++) {
-            evaluateExact(tf, exponent, i == n ? hi : lo + i * delta, node);
+            evaluateExact(tf, exponent, origin + i * spacing, node);
             for (int c = 0; c < 4; c++) {
                 t[4 * i + c] = (float) node[c];
             }
         }
-        double[] min = new double[4];
-        double[] max = new double[4];
         List<ControlPoint> points = tf.points();
-        int next = 0; // first control point not yet below the current interval's start
+        double[] scratch = new double[12];
+        int next = 0; // first control point not yet at or below the current interval's start
         for (int i = 0; i < n; i++) {
-            double start = lo + i * delta;
-            double end = i == n - 1 ? hi : lo + (i + 1) * delta;
-            for (int c = 0; c < 4; c++) {
-                min[c] = Math.min(t[4 * i + c], t[4 * i + 4 + c]);
-                max[c] = Math.max(t[4 * i + c], t[4 * i + 4 + c]);
-            }
+            double start = origin + i * spacing;
+            double end = origin + (i + 1) * spacing;
             while (next < points.size() && points.get(next).value() <= start) {
                 next++;
             }
-            for (int k = next; k < points.size() && points.get(k).value() < end; k++) {
-                evaluateExact(tf, exponent, points.get(k).value(), node);
-                for (int c = 0; c < 4; c++) {
-                    min[c] = Math.min(min[c], node[c]);
-                    max[c] = Math.max(max[c], node[c]);
-                }
-            }
-            for (int c = 0; c < 4; c++) {
-                if (max[c] - min[c] > MAX_ERROR) {
-                    return null;
-                }
+            if (intervalError(tf, exponent, t, i, start, end, points, next, scratch) > MAX_ERROR) {
+                return null;
             }
         }
         return t;
+    }
+
+    /**
+     * A bound on |lookup − exact| over interval i = [start, end] for every channel, the smaller of two:
+     * <ul>
+     *   <li>the range bound: each channel is monotone between the interval's ends and the control points inside
+     *       it, so both the interpolated and the exact value lie within the range those values span;</li>
+     *   <li>the interpolation bound: split at the control points inside, on each piece [p, q] the exact channel
+     *       F is linear (colours, and α' when p = 1) or convex or concave (α' = 1 − (1 − α)^p of a linear α),
+     *       so |F − L| ≤ max(|F(p) − L(p)|, |F(q) − L(q)|) + the piece's sagitta, the sagitta being at most
+     *       min(|F(q) − F(p)|, (q − p)·|F'(q) − F'(p)| / 4) (a curve of one-signed curvature between its
+     *       end tangents), where L is the table's own interpolant of its float nodes.</li>
+     * </ul>
+     */
+    private static double intervalError(TransferFunction tf, double exponent, float[] t, int i, double start, double end,
+                                        List<ControlPoint> points, int first, double[] scratch) {
+        double[] at = scratch; // 0..3: corrected rgba (piece end), 8..11: at the piece start, 4..7: scratch
+        double rangeBound = 0;
+        double interpolationBound = 0;
+        for (int c = 0; c < 4; c++) {
+            double min = Math.min(t[4 * i + c], t[4 * i + 4 + c]);
+            double max = Math.max(t[4 * i + c], t[4 * i + 4 + c]);
+            for (int k = first; k < points.size() && points.get(k).value() < end; k++) {
+                evaluateExact(tf, exponent, points.get(k).value(), at);
+                min = Math.min(min, at[c]);
+                max = Math.max(max, at[c]);
+            }
+            rangeBound = Math.max(rangeBound, max - min);
+        }
+        if (rangeBound <= MAX_ERROR) {
+            return rangeBound;
+        }
+        double p = start;
+        int k = first;
+        while (p < end) {
+            double q = k < points.size() && points.get(k).value() < end ? points.get(k).value() : end;
+            k++;
+            evaluateExact(tf, exponent, p, at);
+            System.arraycopy(at, 0, at, 8, 4);
+            evaluateExact(tf, exponent, q, at);
+            for (int c = 0; c < 4; c++) {
+                double ep = Math.abs(at[8 + c] - interpolant(t, i, c, (p - start) / (end - start)));
+                double eq = Math.abs(at[c] - interpolant(t, i, c, (q - start) / (end - start)));
+                double bound = Math.max(ep, eq);
+                if (c == 3 && exponent != 1) {
+                    bound += sagitta(tf, exponent, p, q, at[11], at[3], at);
+                }
+                interpolationBound = Math.max(interpolationBound, bound);
+            }
+            p = q;
+        }
+        return Math.min(rangeBound, interpolationBound + 1e-12);
+    }
+
+    /** The lookup's value of channel c at fraction f of interval i (as {@link #lookup} forms it, in double). */
+    private static double interpolant(float[] t, int i, int c, double f) {
+        int o = 4 * i + c;
+        return t[o] + f * (t[o + 4] - t[o]);
+    }
+
+    /**
+     * The largest gap between α' = 1 − (1 − α)^e and its chord on a piece [p, q] where α is linear, from the
+     * corrected values at the ends (fp, fq) and the end slopes e·(1 − α)^(e − 1)·dα/dv.
+     */
+    private static double sagitta(TransferFunction tf, double exponent, double p, double q, double fp, double fq,
+                                  double[] scratch) {
+        double[] rgba = scratch; // overwrites its first four entries only after fp and fq have been read
+        tf.evaluate(p, rgba);
+        double ap = Math.max(0, Math.min(1, rgba[3]));
+        tf.evaluate(q, rgba);
+        double aq = Math.max(0, Math.min(1, rgba[3]));
+        double slope = (aq - ap) / (q - p);
+        double gap = Math.abs(fq - fp);
+        double dp = derivative(exponent, ap) * slope;
+        double dq = derivative(exponent, aq) * slope;
+        double tangents = (q - p) * Math.abs(dq - dp) / 4;
+        return Double.isFinite(tangents) ? Math.min(gap, tangents) : gap;
+    }
+
+    /** d/dα of 1 − (1 − α)^e: e·(1 − α)^(e − 1) (infinite at α = 1 for e < 1). */
+    private static double derivative(double exponent, double alpha) {
+        double rest = 1 - alpha;
+        if (rest <= 0) {
+            return exponent < 1 ? Double.POSITIVE_INFINITY : (exponent == 1 ? 1 : 0);
+        }
+        return exponent * Math.pow(rest, exponent - 1);
     }
 }

@@ -112,7 +112,7 @@ final class TrilinearCompositeRay implements RayFunction {
         this.lastZ = Math.max(maxZ - 1, 0);
         TransferTable table = frame.transferTable;
         this.nodes = table.interpolationNodes();
-        this.tableLo = table.lo();
+        this.tableLo = table.origin();
         this.invDelta = table.invDelta();
         this.intervals = table.intervals();
         this.ranges = table.voxelRanges((int) frame.volume.min(), (int) frame.volume.max());

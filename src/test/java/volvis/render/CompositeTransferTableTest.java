@@ -84,4 +84,54 @@ class CompositeTransferTableTest {
         assertEquals(0.75, TransferTable.correctOpacity(0.5, 2), 1e-15);
         assertEquals(1 - Math.sqrt(0.5), TransferTable.correctOpacity(0.5, 0.5), 1e-15);
     }
+
+    @Test
+    void randomFunctionsStayWithinTheCheckedBoundEverywhere() {
+        Random random = new Random(2026);
+        double[] got = new double[4];
+        double[] want = new double[4];
+        double[][] ranges = {{0, 255}, {0, 2059}, {17.3, 4000.5}, {0, 65535}};
+        for (int trial = 0; trial < 60; trial++) {
+            double[] range = ranges[trial % ranges.length];
+            double lo = range[0];
+            double hi = range[1];
+            int count = 2 + random.nextInt(6);
+            ControlPoint[] points = new ControlPoint[count];
+            double v = lo - random.nextDouble() * 10;
+            for (int i = 0; i < count; i++) {
+                v += (hi - lo) * (0.002 + random.nextDouble()) / count;
+                double opacity = random.nextInt(4) == 0 ? random.nextInt(2) : random.nextDouble();
+                points[i] = point(trial % 2 == 0 ? Math.rint(v) + i : v, random.nextDouble(), random.nextDouble(),
+                        random.nextDouble(), opacity);
+            }
+            TransferFunction f = tf(points);
+            double p = new double[] {0.5, 1, 2, 0.37, 3.1}[trial % 5];
+            TransferTable table = TransferTable.build(f, lo, hi, p);
+            double worst = 0;
+            for (int n = 0; n < 40_000; n++) {
+                double x = n % 4 == 0 && n / 4 < 4 * count
+                        ? points[(n / 4) % count].value() + (random.nextDouble() - 0.5) * 1e-3 // next to a point
+                        : lo + random.nextDouble() * (hi - lo);
+                x = Math.max(lo, Math.min(hi, x));
+                table.lookup(x, got);
+                TransferTable.evaluateExact(f, p, x, want);
+                for (int c = 0; c < 4; c++) {
+                    worst = Math.max(worst, Math.abs(got[c] - want[c]));
+                }
+            }
+            assertTrue(worst <= TransferTable.MAX_ERROR, "trial " + trial + ": error " + worst + " with "
+                    + table.intervals() + " intervals");
+        }
+    }
+
+    @Test
+    void wholeNumberControlPointsNeedFewNodes() {
+        // colours are exact once the points sit on nodes; only the corrected opacity's curvature is left
+        TransferFunction mri = tf(point(0, 0, 0, 0, 0), point(40, 0.6, 0.3, 0.2, 0), point(90, 0.9, 0.6, 0.5, 0.03),
+                point(160, 1, 0.95, 0.9, 0.3), point(255, 1, 1, 1, 0.6));
+        TransferTable t = TransferTable.build(mri, 0, 254, 0.5);
+        assertTrue(t.tabulated());
+        assertTrue(t.intervals() <= 512, "intervals: " + t.intervals());
+        assertWithinBound(t, mri, 0, 254, 0.5);
+    }
 }
