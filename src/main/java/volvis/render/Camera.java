@@ -153,23 +153,25 @@ public final class Camera {
         return t[0] <= t[1] && !Double.isInfinite(t[0]) && !Double.isInfinite(t[1]);
     }
 
-    /** Narrows [t[0], t[1]] to the parameters where o + t·d lies in [0, e]; false when that is empty. */
+    /**
+     * Narrows [t[0], t[1]] to the parameters where o + t·d lies in [0, e]; false when that is empty. A zero d
+     * takes no branch of its own (one first taken at an axis-aligned view makes the JIT recompile the caller,
+     * a visible hitch while dragging): IEEE division gives ±∞ for an origin strictly inside or outside the
+     * slab, and NaN for one on a face, which with min/max narrows nothing: exactly "hit iff 0 ≤ o ≤ e"; a
+     * miss leaves an infinite t[0] or t[1], which {@link #intersectBox} rejects.
+     */
     private static boolean narrowToSlab(double o, double d, double e, double[] t) {
-        if (d == 0) {
-            return o >= 0 && o <= e;
-        }
         double ta = -o / d;
         double tb = (e - o) / d;
-        if (ta > tb) {
-            double swap = ta;
-            ta = tb;
-            tb = swap;
+        // min and max, not a swap on ta > tb: they take no branch by the direction's sign, and a NaN (origin on
+        // a face of a slab the ray runs along) makes both NaN, which narrows nothing
+        double near = Math.min(ta, tb);
+        double far = Math.max(ta, tb);
+        if (near > t[0]) {
+            t[0] = near;
         }
-        if (ta > t[0]) {
-            t[0] = ta;
-        }
-        if (tb < t[1]) {
-            t[1] = tb;
+        if (far < t[1]) {
+            t[1] = far;
         }
         return t[0] <= t[1];
     }

@@ -233,11 +233,16 @@ final class EmptySpace {
      * one (dx, dy, dz) apart, certainly lie in that brick (low 32 bits, at least 1).
      */
     long span(double x, double y, double z, double dx, double dy, double dz) {
-        return span(x, y, z, dx, dy, dz, 1 / dx, 1 / dy, 1 / dz);
+        return span(x, y, z, dx, dy, dz, reciprocal(dx), reciprocal(dy), reciprocal(dz));
+    }
+
+    /** 1/d for {@link #span}, +∞ for either zero (−0.0 + 0.0 is +0.0), so that a still axis never runs out. */
+    static double reciprocal(double d) {
+        return 1 / (d + 0.0);
     }
 
     /**
-     * {@link #span} with the reciprocals (rx, ry, rz) = (1/dx, 1/dy, 1/dz) computed once per ray. The run is
+     * {@link #span} with the reciprocals (rx, ry, rz) = {@link #reciprocal} of (dx, dy, dz), once per ray. The run is
      * every sample that lies at least {@link #FACE_MARGIN} voxel inside the brick's far faces: far more than
      * the rounding of a sample position (about 1e-13 voxel at these coordinates), so each of them is in this
      * brick whatever the rounding, and the next run starts at the first sample beyond the face.
@@ -269,15 +274,14 @@ final class EmptySpace {
      * volume's own: the ray leaves the volume there).
      */
     private static double exit(double c, double d, double r, int b, int reach, int last) {
-        if (d > 0) {
+        // by the sign of r (+∞ for a zero d): no branch of its own for a still axis, which a ray first takes at an
+        // axis-aligned view (the JIT would recompile the ray loop there, a visible hitch while dragging)
+        if (r > 0) {
             int far = b + reach;
             return far >= last ? Double.POSITIVE_INFINITY : ((far + 1) * BrickMinMax.SIDE - FACE_MARGIN - c) * r;
         }
-        if (d < 0) {
-            int near = b - reach;
-            return near <= 0 ? Double.POSITIVE_INFINITY : (near * BrickMinMax.SIDE + FACE_MARGIN - c) * r;
-        }
-        return Double.POSITIVE_INFINITY;
+        int near = b - reach;
+        return near <= 0 ? Double.POSITIVE_INFINITY : (near * BrickMinMax.SIDE + FACE_MARGIN - c) * r;
     }
 
     static int brick(long span) {

@@ -48,9 +48,9 @@ final class IsosurfaceRay implements RayFunction {
     /** The hit as a (fractional) sample index along the ray, or NaN when no sample reaches the iso value. */
     double hit(double x0, double y0, double z0, double dx, double dy, double dz, int count) {
         int end = 0;
-        double rx = 1 / dx; // reciprocals for the brick runs, once per ray
-        double ry = 1 / dy;
-        double rz = 1 / dz;
+        double rx = EmptySpace.reciprocal(dx); // for the brick runs, once per ray
+        double ry = EmptySpace.reciprocal(dy);
+        double rz = EmptySpace.reciprocal(dz);
         for (int k = 0; k < count; k++) {
             if (k == end && space != null) {
                 // a skipped sample is below iso: bisection after a skip still starts at the sample before the hit

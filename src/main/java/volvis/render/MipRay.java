@@ -27,9 +27,9 @@ final class MipRay implements RayFunction {
      */
     double maximum(double x0, double y0, double z0, double dx, double dy, double dz, int count) {
         double max = Double.NEGATIVE_INFINITY;
-        double rx = 1 / dx; // reciprocals for the brick runs, once per ray
-        double ry = 1 / dy;
-        double rz = 1 / dz;
+        double rx = EmptySpace.reciprocal(dx); // for the brick runs, once per ray
+        double ry = EmptySpace.reciprocal(dy);
+        double rz = EmptySpace.reciprocal(dz);
         int k = 0;
         while (k < count && max < ceiling) {
             int end = count;

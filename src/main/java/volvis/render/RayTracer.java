@@ -62,6 +62,30 @@ final class RayTracer {
                 dirX * step * invSx, dirY * step * invSy, dirZ * step * invSz, count, rgb);
     }
 
+    /**
+     * Traces a few short rays in all eight direction octants (the result is discarded) before the frame's own
+     * rays. Frames of one view all step the same way, so without this the JIT compiles the per-direction
+     * branches of the clipping and brick walk as never taken, and the first drag past an axis-aligned view
+     * (where a direction component changes sign) throws the compiled ray loop away: one frame of 50–200 ms
+     * in the middle of a drag. A handful of samples per frame keeps both branches in the profile.
+     */
+    void primeEveryDirection(double[] rgb) {
+        if (planar) {
+            return;
+        }
+        double[] t = span;
+        double cx = frame.volume.dimX() / 2.0;
+        double cy = frame.volume.dimY() / 2.0;
+        double cz = frame.volume.dimZ() / 2.0;
+        for (int octant = 0; octant < 8; octant++) {
+            double dx = (octant & 1) == 0 ? 0.37 : -0.37;
+            double dy = (octant & 2) == 0 ? 0.41 : -0.41;
+            double dz = (octant & 4) == 0 ? 0.29 : -0.29;
+            Camera.intersectBox(cx, cy, cz, dx, dy, dz, 2 * cx, 2 * cy, 2 * cz, t);
+            function.trace(cx, cy, cz, dx, dy, dz, 4, rgb);
+        }
+    }
+
     private void background(double[] rgb) {
         rgb[0] = frame.backgroundR;
         rgb[1] = frame.backgroundG;

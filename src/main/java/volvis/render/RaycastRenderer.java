@@ -395,6 +395,7 @@ public final class RaycastRenderer {
         void work() {
             RayTracer tracer = new RayTracer(frame);
             double[] rgb = new double[3];
+            tracer.primeEveryDirection(rgb);
             int tiles = tileCount();
             for (int tile = nextTile.getAndIncrement(); tile < tiles; tile = nextTile.getAndIncrement()) {
                 int i0 = (tile % tilesAcross) * TILE;

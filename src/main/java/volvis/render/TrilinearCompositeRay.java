@@ -135,9 +135,9 @@ final class TrilinearCompositeRay implements RayFunction {
         double g = 0;
         double b = 0;
         double opacity = 0;
-        double rx = 1 / dx; // reciprocals for the brick runs, once per ray
-        double ry = 1 / dy;
-        double rz = 1 / dz;
+        double rx = EmptySpace.reciprocal(dx); // for the brick runs, once per ray
+        double ry = EmptySpace.reciprocal(dy);
+        double rz = EmptySpace.reciprocal(dz);
         int k = 0;
         while (k < count) {
             int end = count;

@@ -165,4 +165,19 @@ class CameraTest {
         assertThrows(IllegalArgumentException.class, () -> new Camera(View.DEFAULT, new double[] {0, 0, 0}, 4, 4));
         assertThrows(IllegalArgumentException.class, () -> new Camera(View.DEFAULT, new double[] {1, -1, 1}, 4, 4));
     }
+
+    @Test
+    void raysAlongAFaceHitIffTheirOriginLiesOnOrBetweenTheFaces() {
+        double[] t = new double[2];
+        for (double zero : new double[] {0.0, -0.0}) {
+            for (double o : new double[] {-1, -1e-300, 0, 1e-9, 1.5, 3 - 1e-9, 3, 3 + 1e-12, 7}) {
+                boolean hit = Camera.intersectBox(o, 0.5, 0.5, zero, 0.6, -0.8, 3, 2, 2, t);
+                assertEquals(o >= 0 && o <= 3, hit, "origin " + o + " direction x " + zero);
+                if (hit) {
+                    // the other slabs decide the span: the ray enters and leaves through y or z faces
+                    assertTrue(Double.isFinite(t[0]) && Double.isFinite(t[1]) && t[0] <= t[1], t[0] + ", " + t[1]);
+                }
+            }
+        }
+    }
 }
