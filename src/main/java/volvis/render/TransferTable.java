@@ -31,6 +31,8 @@ final class TransferTable {
     private final int[] opaqueBefore;
     /** {@link #interpolationNodes}, made on first use (a benign race: every thread makes the same array). */
     private volatile double[] interpolationNodes;
+    /** The last {@link #voxelRanges} made (every worker of a frame asks for the same; a benign race). */
+    private volatile VoxelRanges voxelRanges;
 
     private TransferTable(TransferFunction tf, double lo, double hi, double exponent, float[] table, int intervals,
                           double origin, double spacing) {
@@ -82,6 +84,10 @@ final class TransferTable {
      * counts looked up by value: the same nodes are tested, so the answer is the same. Tabulated tables only.
      */
     VoxelRanges voxelRanges(int lowest, int highest) {
+        VoxelRanges cached = voxelRanges;
+        if (cached != null && cached.lowest() == lowest && cached.before().length == highest - lowest + 1) {
+            return cached;
+        }
         int n = highest - lowest + 1;
         int[] before = new int[n];
         int[] through = new int[n];
@@ -90,7 +96,9 @@ final class TransferTable {
             before[v - lowest] = opaqueBefore[i];
             through[v - lowest] = opaqueBefore[Math.min(i + 1, intervals) + 1];
         }
-        return new VoxelRanges(lowest, before, through);
+        VoxelRanges made = new VoxelRanges(lowest, before, through);
+        voxelRanges = made;
+        return made;
     }
 
     /** Whether the table is transparent on [min, max] for whole voxel values (see {@link #voxelRanges}). */

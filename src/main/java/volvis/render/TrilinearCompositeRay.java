@@ -16,8 +16,8 @@ import volvis.volume.GradientField;
  *   <li>in a brick where cells may be transparent, the current cell's corners are kept, read once as
  *       integers, and the cell is skipped when the table gives α' = 0 on its whole [min, max] (two
  *       lookups by voxel value, {@link TransferTable.VoxelRanges}), before anything becomes floating point;</li>
- *   <li>in a dense brick (α' > 0 on most of its value range, {@link EmptySpace#dense}) few cells could be
- *       skipped, so the corners are read at every sample without branches (two bytes per read for 8-bit
+ *   <li>in a dense brick (most of its voxels in values the table shows, {@link EmptySpace#dense}) few cells
+ *       could be skipped, so the corners are read at every sample without branches (two bytes per read for 8-bit
  *       voxels): measured faster there than keeping the cell, whose test mispredicts about every other
  *       sample; a transparent sample there is composited with weight 0, which adds exactly nothing;</li>
  *   <li>with shading, a cell's eight corner gradients are fetched once ({@link GradientField#cellCorners})
@@ -27,10 +27,11 @@ import volvis.volume.GradientField;
  * Mutable per-ray state: one instance per worker thread.
  */
 final class TrilinearCompositeRay implements RayFunction {
-    private final byte[] bytes;
-    private final short[] shorts;
+    /** Two adjacent 8-bit voxels, x and x + 1, in one read. */
     private static final VarHandle PAIR = MethodHandles.byteArrayViewVarHandle(short[].class, ByteOrder.LITTLE_ENDIAN);
 
+    private final byte[] bytes;
+    private final short[] shorts;
     private final int[] xOffset;
     private final int[] yOffset;
     private final int[] zOffset;
@@ -46,7 +47,7 @@ final class TrilinearCompositeRay implements RayFunction {
     private final int lastZ;
 
     private final double[] nodes;
-    private final double tableLo;
+    private final double tableOrigin;
     private final double invDelta;
     private final int intervals;
     private final TransferTable.VoxelRanges ranges;
@@ -112,7 +113,7 @@ final class TrilinearCompositeRay implements RayFunction {
         this.lastZ = Math.max(maxZ - 1, 0);
         TransferTable table = frame.transferTable;
         this.nodes = table.interpolationNodes();
-        this.tableLo = table.origin();
+        this.tableOrigin = table.origin();
         this.invDelta = table.invDelta();
         this.intervals = table.intervals();
         this.ranges = table.voxelRanges((int) frame.volume.min(), (int) frame.volume.max());
@@ -218,7 +219,7 @@ final class TrilinearCompositeRay implements RayFunction {
                 double c1 = c01 + (c11 - c01) * fy;
                 double value = c0 + (c1 - c0) * fz;
 
-                double t = (value - tableLo) * invDelta;
+                double t = (value - tableOrigin) * invDelta;
                 t = t > 0 ? (t < intervals ? t : intervals) : 0;
                 int i = (int) t;
                 if (i == intervals) {
