@@ -5,6 +5,7 @@ import java.lang.invoke.VarHandle;
 import java.nio.ByteOrder;
 import volvis.volume.BrickedVoxels;
 import volvis.volume.GradientField;
+import volvis.volume.GradientVolume;
 
 /**
  * {@code composite} in its most common form, in one loop: front to back, the trilinear filter over 8- or
@@ -61,6 +62,8 @@ final class TrilinearCompositeRay implements RayFunction {
     private final boolean shading;
     private final Shader shader;
     private final GradientField gradients;
+    /** The stored gradients' interleaved components (dense bricks read them directly), or null. */
+    private final float[] storedGradients;
     private final double wx;
     private final double wy;
     private final double wz;
@@ -125,6 +128,7 @@ final class TrilinearCompositeRay implements RayFunction {
         this.shading = frame.shader.enabled();
         this.shader = frame.shader;
         this.gradients = frame.gradients;
+        this.storedGradients = frame.gradients instanceof GradientVolume v && linear ? v.rawComponents() : null;
         this.wx = frame.wx;
         this.wy = frame.wy;
         this.wz = frame.wz;
@@ -152,7 +156,7 @@ final class TrilinearCompositeRay implements RayFunction {
                     k = end;
                     continue;
                 }
-                dense = linear && !shading && space.dense(brick);
+                dense = linear && (!shading || storedGradients != null) && space.dense(brick);
             }
             // x0 + k·dx is monotone in k (rounding included), so a run whose first and last samples lie in
             // the volume needs no clamping at all: the test is per run, not per sample
@@ -240,7 +244,7 @@ final class TrilinearCompositeRay implements RayFunction {
                     c[0] = red;
                     c[1] = green;
                     c[2] = blue;
-                    shade(ix, iy, iz, fx, fy, fz, c);
+                    shade(ix, iy, iz, fx, fy, fz, c, dense);
                     red = c[0];
                     green = c[1];
                     blue = c[2];
@@ -315,23 +319,49 @@ final class TrilinearCompositeRay implements RayFunction {
     }
 
     /** Shades rgb as {@link Frame#shade} does, with the gradient interpolated in the current cell. */
-    private void shade(int ix, int iy, int iz, double fx, double fy, double fz, double[] rgb) {
-        double[] corners = gradientCorners;
-        if (((ix ^ gradientX) | (iy ^ gradientY) | (iz ^ gradientZ)) != 0) {
-            gradients.cellCorners(ix, iy, iz, corners);
-            gradientX = ix;
-            gradientY = iy;
-            gradientZ = iz;
+    private void shade(int ix, int iy, int iz, double fx, double fy, double fz, double[] rgb, boolean dense) {
+        double gx;
+        double gy;
+        double gz;
+        if (dense) {
+            // stored gradients, read at every sample like the voxels of a dense brick (no cell test to mispredict)
+            float[] g = storedGradients;
+            int o = 3 * (ix + strideY * iy + strideZ * iz);
+            gx = storedComponent(g, o, fx, fy, fz);
+            gy = storedComponent(g, o + 1, fx, fy, fz);
+            gz = storedComponent(g, o + 2, fx, fy, fz);
+        } else {
+            double[] corners = gradientCorners;
+            if (((ix ^ gradientX) | (iy ^ gradientY) | (iz ^ gradientZ)) != 0) {
+                gradients.cellCorners(ix, iy, iz, corners);
+                gradientX = ix;
+                gradientY = iy;
+                gradientZ = iz;
+            }
+            gx = GradientField.interpolateCell(corners, 0, fx, fy, fz);
+            gy = GradientField.interpolateCell(corners, 1, fx, fy, fz);
+            gz = GradientField.interpolateCell(corners, 2, fx, fy, fz);
         }
-        double gx = GradientField.interpolateCell(corners, 0, fx, fy, fz);
-        double gy = GradientField.interpolateCell(corners, 1, fx, fy, fz);
-        double gz = GradientField.interpolateCell(corners, 2, fx, fy, fz);
         double magnitude = Math.sqrt(gx * gx + gy * gy + gz * gz);
         if (!(magnitude > Frame.SHADING_EPSILON)) {
             return;
         }
         double nDotL = Math.abs(gx * wx + gy * wy + gz * wz) / magnitude;
         shader.shade(rgb, Math.min(nDotL, 1));
+    }
+
+    /** One component of the stored gradient, as {@code GradientVolume.interpolate} forms it (x differences in float). */
+    private double storedComponent(float[] g, int o, double fx, double fy, double fz) {
+        int sx = 3;
+        int sy = 3 * strideY;
+        int sz = 3 * strideZ;
+        double c00 = g[o] + fx * (g[o + sx] - g[o]);
+        double c10 = g[o + sy] + fx * (g[o + sx + sy] - g[o + sy]);
+        double c01 = g[o + sz] + fx * (g[o + sx + sz] - g[o + sz]);
+        double c11 = g[o + sy + sz] + fx * (g[o + sx + sy + sz] - g[o + sy + sz]);
+        double c0 = c00 + fy * (c10 - c00);
+        double c1 = c01 + fy * (c11 - c01);
+        return c0 + fz * (c1 - c0);
     }
 
     /** The unsigned voxel at a layout index (the test is on a final field: perfectly predicted). */
