@@ -101,49 +101,61 @@ public final class OnTheFlyGradients implements GradientField {
     }
 
     /**
-     * The eight corners' differences of one cell, formed with exactly the offsets and scales that
-     * {@link #interpolate} uses (its set-up is repeated here rather than shared: sharing it would cost
-     * interpolate an array per sample).
+     * The eight corners' differences of one cell, with exactly the offsets and scales that {@link #interpolate}
+     * uses, reading each of the 32 voxels involved once (interpolate reads 48). The set-up of the neighbours is
+     * repeated here rather than shared: sharing it would cost interpolate an array per sample. Per axis the
+     * corners x0, x1 = min(x0 + 1, max) read x1 − xa and xb − x0 (xa = max(x0 − 1, 0), xb = min(x1 + 1, max)):
+     * interpolate's bx0 is x1 by definition and its ax1 is x0 whenever x0 is a cell's lower corner.
      */
     @Override
     public void cellCorners(int x0, int y0, int z0, double[] out) {
         int x1 = Math.min(x0 + 1, maxX);
         int y1 = Math.min(y0 + 1, maxY);
         int z1 = Math.min(z0 + 1, maxZ);
-        int ax0 = Math.max(x0 - 1, 0);
-        int bx0 = Math.min(x0 + 1, maxX);
-        int ax1 = Math.max(x1 - 1, 0);
-        int bx1 = Math.min(x1 + 1, maxX);
-        double sx0 = invSx / (bx0 - ax0);
-        double sx1 = invSx / (bx1 - ax1);
-        int ay0 = Math.max(y0 - 1, 0) * strideY;
-        int by0 = Math.min(y0 + 1, maxY) * strideY;
-        int ay1 = Math.max(y1 - 1, 0) * strideY;
-        int by1 = Math.min(y1 + 1, maxY) * strideY;
-        double sy0 = invSy * strideY / (by0 - ay0);
-        double sy1 = invSy * strideY / (by1 - ay1);
-        int az0 = Math.max(z0 - 1, 0) * strideZ;
-        int bz0 = Math.min(z0 + 1, maxZ) * strideZ;
-        int az1 = Math.max(z1 - 1, 0) * strideZ;
-        int bz1 = Math.min(z1 + 1, maxZ) * strideZ;
-        double sz0 = invSz * strideZ / (bz0 - az0);
-        double sz1 = invSz * strideZ / (bz1 - az1);
+        int xa = Math.max(x0 - 1, 0);
+        int xb = Math.min(x1 + 1, maxX);
+        double sx0 = invSx / (x1 - xa);
+        double sx1 = invSx / (xb - Math.max(x1 - 1, 0));
         int py0 = y0 * strideY;
         int py1 = y1 * strideY;
+        int ya = Math.max(y0 - 1, 0) * strideY;
+        int yb = Math.min(y1 + 1, maxY) * strideY;
+        double sy0 = invSy * strideY / (py1 - ya);
+        double sy1 = invSy * strideY / (yb - Math.max(y1 - 1, 0) * strideY);
         int pz0 = z0 * strideZ;
         int pz1 = z1 * strideZ;
-        edge(out, 0, dx(py0 + pz0, ax0, bx0, sx0), dx(py0 + pz0, ax1, bx1, sx1));
-        edge(out, 2, dx(py1 + pz0, ax0, bx0, sx0), dx(py1 + pz0, ax1, bx1, sx1));
-        edge(out, 4, dx(py0 + pz1, ax0, bx0, sx0), dx(py0 + pz1, ax1, bx1, sx1));
-        edge(out, 6, dx(py1 + pz1, ax0, bx0, sx0), dx(py1 + pz1, ax1, bx1, sx1));
-        edge(out, 8, dx(x0 + pz0, ay0, by0, sy0), dx(x1 + pz0, ay0, by0, sy0));
-        edge(out, 10, dx(x0 + pz0, ay1, by1, sy1), dx(x1 + pz0, ay1, by1, sy1));
-        edge(out, 12, dx(x0 + pz1, ay0, by0, sy0), dx(x1 + pz1, ay0, by0, sy0));
-        edge(out, 14, dx(x0 + pz1, ay1, by1, sy1), dx(x1 + pz1, ay1, by1, sy1));
-        edge(out, 16, dx(x0 + py0, az0, bz0, sz0), dx(x1 + py0, az0, bz0, sz0));
-        edge(out, 18, dx(x0 + py1, az0, bz0, sz0), dx(x1 + py1, az0, bz0, sz0));
-        edge(out, 20, dx(x0 + py0, az1, bz1, sz1), dx(x1 + py0, az1, bz1, sz1));
-        edge(out, 22, dx(x0 + py1, az1, bz1, sz1), dx(x1 + py1, az1, bz1, sz1));
+        int za = Math.max(z0 - 1, 0) * strideZ;
+        int zb = Math.min(z1 + 1, maxZ) * strideZ;
+        double sz0 = invSz * strideZ / (pz1 - za);
+        double sz1 = invSz * strideZ / (zb - Math.max(z1 - 1, 0) * strideZ);
+        // the cell's own eight voxels, vYZ[x0, x1]
+        int r00 = py0 + pz0;
+        int r10 = py1 + pz0;
+        int r01 = py0 + pz1;
+        int r11 = py1 + pz1;
+        int a00 = at(r00 + x0);
+        int b00 = at(r00 + x1);
+        int a10 = at(r10 + x0);
+        int b10 = at(r10 + x1);
+        int a01 = at(r01 + x0);
+        int b01 = at(r01 + x1);
+        int a11 = at(r11 + x0);
+        int b11 = at(r11 + x1);
+        // x: per row, x1 − xa at x0 and xb − x0 at x1
+        edge(out, 0, (b00 - at(r00 + xa)) * sx0, (at(r00 + xb) - a00) * sx1);
+        edge(out, 2, (b10 - at(r10 + xa)) * sx0, (at(r10 + xb) - a10) * sx1);
+        edge(out, 4, (b01 - at(r01 + xa)) * sx0, (at(r01 + xb) - a01) * sx1);
+        edge(out, 6, (b11 - at(r11 + xa)) * sx0, (at(r11 + xb) - a11) * sx1);
+        // y: per column, y1 − ya at y0 and yb − y0 at y1
+        edge(out, 8, (a10 - at(x0 + pz0 + ya)) * sy0, (b10 - at(x1 + pz0 + ya)) * sy0);
+        edge(out, 10, (at(x0 + pz0 + yb) - a00) * sy1, (at(x1 + pz0 + yb) - b00) * sy1);
+        edge(out, 12, (a11 - at(x0 + pz1 + ya)) * sy0, (b11 - at(x1 + pz1 + ya)) * sy0);
+        edge(out, 14, (at(x0 + pz1 + yb) - a01) * sy1, (at(x1 + pz1 + yb) - b01) * sy1);
+        // z: per pillar, z1 − za at z0 and zb − z0 at z1
+        edge(out, 16, (a01 - at(x0 + py0 + za)) * sz0, (b01 - at(x1 + py0 + za)) * sz0);
+        edge(out, 18, (a11 - at(x0 + py1 + za)) * sz0, (b11 - at(x1 + py1 + za)) * sz0);
+        edge(out, 20, (at(x0 + py0 + zb) - a00) * sz1, (at(x1 + py0 + zb) - b00) * sz1);
+        edge(out, 22, (at(x0 + py1 + zb) - a10) * sz1, (at(x1 + py1 + zb) - b10) * sz1);
     }
 
     /** One edge of {@link #cellCorners}: the x0 end and the difference lerp forms, b − a. */
