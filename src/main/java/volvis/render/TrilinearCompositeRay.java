@@ -156,7 +156,7 @@ final class TrilinearCompositeRay implements RayFunction {
                     k = end;
                     continue;
                 }
-                dense = linear && (!shading || storedGradients != null) && space.dense(brick);
+                dense = linear && space.dense(brick);
             }
             // x0 + k·dx is monotone in k (rounding included), so a run whose first and last samples lie in
             // the volume needs no clamping at all: the test is per run, not per sample
@@ -244,7 +244,8 @@ final class TrilinearCompositeRay implements RayFunction {
                     c[0] = red;
                     c[1] = green;
                     c[2] = blue;
-                    shade(ix, iy, iz, fx, fy, fz, c, dense);
+                    // stored gradients are read like the voxels in a dense brick; per-sample ones keep the cell
+                    shade(ix, iy, iz, fx, fy, fz, c, dense && storedGradients != null);
                     red = c[0];
                     green = c[1];
                     blue = c[2];
