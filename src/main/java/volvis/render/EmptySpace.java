@@ -8,9 +8,10 @@ import volvis.volume.Volume;
  * Empty-space skipping over the volume's {@link BrickMinMax} bricks: for each brick, bounds on every value
  * the frame's filter can return for a point inside it, and (for the classifying modes) whether any such
  * value can have a non-zero opacity. A ray asks {@link #span} for the brick of its current sample and how
- * many samples certainly stay in it, then skips the run when the brick is invisible. Skipped samples are
- * exactly samples that contribute nothing, so the image does not change; the sample lattice t0 + k·step
- * is kept (runs are counted in whole samples).
+ * many samples certainly stay in it (for an invisible brick: in the all-invisible cube of bricks around it),
+ * then skips the run when the brick is invisible. Skipped samples are exactly samples that contribute
+ * nothing, so the image does not change; the sample lattice t0 + k·step is kept (runs are counted in whole
+ * samples).
  *
  * <p>Bounds: nearest, trilinear and B-spline are convex combinations of the voxels they read, so a value
  * lies within the brick's [min, max]; Catmull-Rom's weights are negative in places (per axis their
@@ -35,7 +36,7 @@ final class EmptySpace {
      * ray may skip the whole (2d − 1)³ cube of bricks around it at once. Null with {@link #visible}.
      */
     private final byte[] clearance;
-    /** Per brick, whether no sample in it can have opacity 0 (composite only; else null). */
+    /** Per brick, whether most of its voxels look visible: a speed hint for the composite loop (else null). */
     private final boolean[] dense;
     private final int maxX;
     private final int maxY;
