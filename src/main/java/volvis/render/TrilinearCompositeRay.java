@@ -14,13 +14,15 @@ import volvis.volume.GradientVolume;
  * {@link Frame#shade}, with the same operations in the same order (so every pixel is bit-identical;
  * {@code TrilinearCompositeRayTest} compares the two), and less around them:
  * <ul>
- *   <li>in a brick where cells may be transparent, the current cell's corners are kept, read once as
- *       integers, and the cell is skipped when the table gives α' = 0 on its whole [min, max] (two
- *       lookups by voxel value, {@link TransferTable.VoxelRanges}), before anything becomes floating point;</li>
- *   <li>in a dense brick (most of its voxels in values the table shows, {@link EmptySpace#dense}) few cells
- *       could be skipped, so the corners are read at every sample without branches (two bytes per read for 8-bit
- *       voxels): measured faster there than keeping the cell, whose test mispredicts about every other
- *       sample; a transparent sample there is composited with weight 0, which adds exactly nothing;</li>
+ *   <li>the eight corners are read at every sample as integers (8-bit voxels two at a time), not kept per
+ *       cell: the cell-change test that keeping them needs mispredicts about every other sample at step 0.5,
+ *       which measured slower than the reads (the cell is kept for shaded samples outside dense bricks, where
+ *       one cell test also serves the corner gradients, and for a voxel layout other than x-fastest);</li>
+ *   <li>outside dense bricks a sample whose cell's corner range the table maps to α' = 0 throughout is
+ *       skipped before anything becomes floating point (two lookups by voxel value,
+ *       {@link TransferTable.VoxelRanges}); in a dense brick (most of its voxels in values the table shows,
+ *       {@link EmptySpace#dense}) that test would rarely skip anything and is left out: a transparent sample
+ *       there is composited with weight 0, which adds exactly nothing;</li>
  *   <li>with shading, a cell's eight corner gradients are fetched once ({@link GradientField#cellCorners})
  *       and only when a visible sample needs them, and share the sample's cell and fractions;</li>
  *   <li>clamping is decided per brick run, and the table lookup and compositing work on locals.</li>
@@ -156,7 +158,7 @@ final class TrilinearCompositeRay implements RayFunction {
                     k = end;
                     continue;
                 }
-                dense = linear && space.dense(brick);
+                dense = space.dense(brick);
             }
             // x0 + k·dx is monotone in k (rounding included), so a run whose first and last samples lie in
             // the volume needs no clamping at all: the test is per run, not per sample
@@ -180,31 +182,63 @@ final class TrilinearCompositeRay implements RayFunction {
                 double c10;
                 double c01;
                 double c11;
-                if (dense) {
-                    // most cells here are visible: read the corners at every sample, without branches
-                    fx = x - ix;
+                if (linear && (dense || !shading)) {
+                    // the corners read at every sample: cheaper than keeping the cell, whose change test
+                    // mispredicts about every other sample at step 0.5 (shaded samples in mixed bricks keep
+                    // the cell: there one test serves the voxels and the corner gradients)
                     int i00 = ix + strideY * iy + strideZ * iz;
                     int i10 = i00 + strideY;
                     int i01 = i00 + strideZ;
                     int i11 = i10 + strideZ;
+                    int a00;
+                    int b00;
+                    int a10;
+                    int b10;
+                    int a01;
+                    int b01;
+                    int a11;
+                    int b11;
                     if (bytes != null) {
                         // x and x + 1 in one little-endian 16-bit read
                         int p00 = (short) PAIR.get(bytes, i00);
                         int p10 = (short) PAIR.get(bytes, i10);
                         int p01 = (short) PAIR.get(bytes, i01);
                         int p11 = (short) PAIR.get(bytes, i11);
-                        c00 = lerp(p00 & 0xFF, (p00 >> 8) & 0xFF, fx);
-                        c10 = lerp(p10 & 0xFF, (p10 >> 8) & 0xFF, fx);
-                        c01 = lerp(p01 & 0xFF, (p01 >> 8) & 0xFF, fx);
-                        c11 = lerp(p11 & 0xFF, (p11 >> 8) & 0xFF, fx);
+                        a00 = p00 & 0xFF;
+                        b00 = (p00 >> 8) & 0xFF;
+                        a10 = p10 & 0xFF;
+                        b10 = (p10 >> 8) & 0xFF;
+                        a01 = p01 & 0xFF;
+                        b01 = (p01 >> 8) & 0xFF;
+                        a11 = p11 & 0xFF;
+                        b11 = (p11 >> 8) & 0xFF;
                     } else {
-                        c00 = lerp(shorts[i00] & 0xFFFF, shorts[i00 + 1] & 0xFFFF, fx);
-                        c10 = lerp(shorts[i10] & 0xFFFF, shorts[i10 + 1] & 0xFFFF, fx);
-                        c01 = lerp(shorts[i01] & 0xFFFF, shorts[i01 + 1] & 0xFFFF, fx);
-                        c11 = lerp(shorts[i11] & 0xFFFF, shorts[i11 + 1] & 0xFFFF, fx);
+                        a00 = shorts[i00] & 0xFFFF;
+                        b00 = shorts[i00 + 1] & 0xFFFF;
+                        a10 = shorts[i10] & 0xFFFF;
+                        b10 = shorts[i10 + 1] & 0xFFFF;
+                        a01 = shorts[i01] & 0xFFFF;
+                        b01 = shorts[i01 + 1] & 0xFFFF;
+                        a11 = shorts[i11] & 0xFFFF;
+                        b11 = shorts[i11 + 1] & 0xFFFF;
                     }
+                    if (!dense) {
+                        // many cells may be transparent: skip one whose corner range the table maps to 0
+                        int lo = Math.min(Math.min(Math.min(a00, b00), Math.min(a10, b10)),
+                                Math.min(Math.min(a01, b01), Math.min(a11, b11)));
+                        int hi = Math.max(Math.max(Math.max(a00, b00), Math.max(a10, b10)),
+                                Math.max(Math.max(a01, b01), Math.max(a11, b11)));
+                        if (ranges.transparent(lo, hi)) {
+                            continue;
+                        }
+                    }
+                    fx = x - ix;
+                    c00 = lerp(a00, b00, fx);
+                    c10 = lerp(a10, b10, fx);
+                    c01 = lerp(a01, b01, fx);
+                    c11 = lerp(a11, b11, fx);
                 } else {
-                    // many cells may be transparent: keep the current cell, and skip it when it is
+                    // keep the current cell, and skip it when it is transparent
                     if (((ix ^ cellX) | (iy ^ cellY) | (iz ^ cellZ)) != 0) { // one branch, not three
                         load(ix, iy, iz);
                     }
