@@ -128,7 +128,11 @@ final class CubicKernels {
                     + wz3 * plane(d, z3, y0, y1, y2, y3, wy0, wy1, wy2, wy3, x0, ix, x2, x3, wx0, wx1, wx2, wx3);
         }
 
-        /** Σ_j wy_j · Σ_i wx_i · d[z + y_j + x_i]: one slice of sixteen taps (8-bit). */
+        /**
+         * Σ_j wy_j · Σ_i wx_i · d[z + y_j + x_i]: one slice of sixteen taps (8-bit). Two typed copies on purpose:
+         * one copy reading through an 8/16-bit accessor per tap measured 8–20 % slower (CT chest, tricubic and
+         * B-spline composite, one thread; byte-identical images).
+         */
         private static double plane(byte[] d, int z, int y0, int y1, int y2, int y3,
                                     double wy0, double wy1, double wy2, double wy3,
                                     int x0, int x1, int x2, int x3, double wx0, double wx1, double wx2, double wx3) {
