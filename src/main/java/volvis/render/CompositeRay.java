@@ -12,7 +12,7 @@ final class CompositeRay extends CompositingRay {
     CompositeRay(Frame frame) {
         super(frame);
         this.frame = frame;
-        this.sampler = frame.sampler.cursor().classifiedBy(frame.transferTable);
+        this.sampler = frame.sampler.cursor().classifiedBy(frame.transferTable, frame.volume);
         this.table = frame.transferTable;
         this.shading = frame.shader.enabled();
     }

@@ -258,8 +258,8 @@ final class EmptySpace {
         long brick = bx + (long) bricksX * by + (long) bricksXY * bz;
         // an invisible brick: the run may cover the whole invisible cube of bricks around it
         int reach = clearance == null ? 0 : Math.max(clearance[(int) brick] - 1, 0);
-        double t = Math.min(exit(x, dx, rx, bx, reach, lastX),
-                Math.min(exit(y, dy, ry, by, reach, lastY), exit(z, dz, rz, bz, reach, lastZ)));
+        double t = Math.min(exit(x, rx, bx, reach, lastX),
+                Math.min(exit(y, ry, by, reach, lastY), exit(z, rz, bz, reach, lastZ)));
         // samples m = 0 … run − 1 with m < t, i.e. at least FACE_MARGIN inside every face
         double n = Math.ceil(t);
         int run = n >= 1 ? (n < Integer.MAX_VALUE ? (int) n : Integer.MAX_VALUE) : 1;
@@ -270,11 +270,11 @@ final class EmptySpace {
     static final double FACE_MARGIN = 1e-7;
 
     /**
-     * Steps until coordinate c moving by d (reciprocal r) per step comes within {@link #FACE_MARGIN} of the
+     * Steps until coordinate c moving by 1/r per step comes within {@link #FACE_MARGIN} of the
      * far face of the bricks b − reach … b + reach along one axis (infinite where that face would be the
      * volume's own: the ray leaves the volume there).
      */
-    private static double exit(double c, double d, double r, int b, int reach, int last) {
+    private static double exit(double c, double r, int b, int reach, int last) {
         // by the sign of r (+∞ for a zero d): no branch of its own for a still axis, which a ray first takes at an
         // axis-aligned view (the JIT would recompile the ray loop there, a visible hitch while dragging)
         if (r > 0) {

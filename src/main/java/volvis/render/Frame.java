@@ -69,7 +69,7 @@ final class Frame {
         }
         this.nearestGradients = scene.interpolation() == Filter.NEAREST;
         this.step = scene.effectiveStep(volume) * options.stepMultiplier();
-        this.opacityExponent = step / smallestSpacing(volume);
+        this.opacityExponent = opacityExponent(scene, options, volume);
         Color3 bg = scene.background();
         this.backgroundR = bg.r();
         this.backgroundG = bg.g();
@@ -88,9 +88,12 @@ final class Frame {
 
     /** Whether the scene's mode shades (all but slicer, MIP and LMIP) and its shading is on. */
     private static boolean shades(Scene scene) {
-        Mode mode = scene.mode();
-        return (mode == Mode.COMPOSITE || mode == Mode.ISOSURFACE || mode == Mode.LEVOY || mode == Mode.KNISS)
-                && scene.shading().enabled();
+        return scene.mode().readsShading() && scene.shading().enabled();
+    }
+
+    /** p = step / h0 of the opacity correction, for the scene's step times the options' multiplier. */
+    static double opacityExponent(Scene scene, RenderOptions options, Volume v) {
+        return scene.effectiveStep(v) * options.stepMultiplier() / smallestSpacing(v);
     }
 
     static double smallestSpacing(Volume v) {

@@ -20,6 +20,11 @@ public enum Mode {
         return key;
     }
 
+    /** Whether this mode reads the scene's shading (all but slicer, MIP and LMIP). */
+    public boolean readsShading() {
+        return this == COMPOSITE || this == ISOSURFACE || this == LEVOY || this == KNISS;
+    }
+
     public static Mode fromKey(String key) {
         for (Mode m : values()) {
             if (m.key.equals(key)) {

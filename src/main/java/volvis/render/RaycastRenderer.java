@@ -142,7 +142,7 @@ public final class RaycastRenderer {
     /** The composite transfer table for this frame's step, rebuilt only when the TF, range or step changes. */
     private TransferTable table(Scene scene, RenderOptions options, Volume spaced) {
         TransferFunction tf = scene.effectiveTransferFunction(spaced);
-        double exponent = scene.effectiveStep(spaced) * options.stepMultiplier() / Frame.smallestSpacing(spaced);
+        double exponent = Frame.opacityExponent(scene, options, spaced);
         TransferTable cached = transferTable;
         if (cached != null && cached.matches(tf, spaced.min(), spaced.max(), exponent)) {
             return cached;
@@ -246,7 +246,7 @@ public final class RaycastRenderer {
             default -> throw new IllegalStateException(mode.toString());
         };
         SpaceCache c = spaceCache;
-        if (c != null && c.volume == spaced && c.space.bricks() == bounds.bricks() && c.key.equals(key)
+        if (c != null && c.volume == spaced && c.key.equals(key)
                 && c.filter == scene.interpolation()) {
             return c.space;
         }

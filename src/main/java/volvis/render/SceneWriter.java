@@ -56,7 +56,7 @@ final class SceneWriter {
         if (mode == Mode.KNISS) {
             top.put("kniss", kniss(s.kniss()));
         }
-        if (mode == Mode.COMPOSITE || mode == Mode.ISOSURFACE || mode == Mode.LEVOY || mode == Mode.KNISS) {
+        if (mode.readsShading()) {
             top.put("shading", shading(s.shading()));
         }
         return JsonText.blockObject(top, "") + "\n";

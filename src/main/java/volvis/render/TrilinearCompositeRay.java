@@ -121,7 +121,7 @@ final class TrilinearCompositeRay implements RayFunction {
         this.tableOrigin = table.origin();
         this.invDelta = table.invDelta();
         this.intervals = table.intervals();
-        this.ranges = table.voxelRanges((int) frame.volume.min(), (int) frame.volume.max());
+        this.ranges = table.voxelRanges(frame.volume.min(), frame.volume.max());
         this.bgR = frame.backgroundR;
         this.bgG = frame.backgroundG;
         this.bgB = frame.backgroundB;

@@ -45,8 +45,8 @@ final class VoxelCursor {
     private double v111;
     /** The largest of the cached cell's eight corners: no trilinear value in the cell exceeds it. */
     private double cellMax;
-    /** For {@link #sampleVisible}: the composite table, when tabulated (its range test is cheap); else null. */
-    private TransferTable classifier;
+    /** For {@link #sampleVisible}: the composite table's range test by voxel value, when tabulated; else null. */
+    private TransferTable.VoxelRanges classifier;
     /** Whether the classifier gives α' = 0 on the cached cell's whole corner range. */
     private boolean cellTransparent;
 
@@ -79,10 +79,12 @@ final class VoxelCursor {
 
     /**
      * Makes {@link #sampleVisible} skip cells on which {@code table} is transparent throughout (only for a
-     * tabulated table, whose range test is two lookups). Returns this cursor.
+     * tabulated table, whose range test is two lookups by voxel value over {@code volume}'s range). Returns
+     * this cursor.
      */
-    VoxelCursor classifiedBy(TransferTable table) {
-        this.classifier = cached && table != null && table.tabulated() ? table : null;
+    VoxelCursor classifiedBy(TransferTable table, volvis.volume.Volume volume) {
+        this.classifier = cached && table != null && table.tabulated()
+                ? table.voxelRanges(volume.min(), volume.max()) : null;
         this.cellX = -1; // recompute the cached cell's flag
         return this;
     }

@@ -53,7 +53,7 @@ class VoxelCursorTest {
                 Sampler reference = Sampler.of(f, v);
                 VoxelSampler shared = new VoxelSampler(f, v, BrickedVoxels.linear(v));
                 VoxelCursor cursor = shared.cursor();
-                VoxelCursor classified = shared.cursor().classifiedBy(table);
+                VoxelCursor classified = shared.cursor().classifiedBy(table, v);
                 for (int ray = 0; ray < 300; ray++) {
                     double x = -0.3 + random.nextDouble() * 12.6;
                     double y = -0.3 + random.nextDouble() * 8.6;
