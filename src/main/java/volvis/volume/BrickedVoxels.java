@@ -80,7 +80,6 @@ public final class BrickedVoxels {
         return o;
     }
 
-    /** The bricked 8-bit values (read with {@code & 0xFF}), or null for 16-bit volumes. Do not modify. */
     /** Whether this is the volume's own x-fastest layout ({@link #linear}): voxel (x, y, z) at x + nx·(y + ny·z). */
     public boolean isLinear() {
         int nx = xOffset.length;
@@ -89,6 +88,7 @@ public final class BrickedVoxels {
                 && (zOffset.length < 2 || zOffset[1] == nx * ny);
     }
 
+    /** The bricked 8-bit values (read with {@code & 0xFF}), or null for 16-bit volumes. Do not modify. */
     public byte[] bytes() {
         return bytes;
     }

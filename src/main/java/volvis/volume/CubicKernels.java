@@ -28,23 +28,6 @@ final class CubicKernels {
     private CubicKernels() {
     }
 
-    /** Writes the four weights of {@code kernel} for offset t to {@code w[0..3]} (reference path; tests). */
-    static void weights(double[] kernel, double t, double[] w) {
-        for (int i = 0; i < 4; i++) {
-            w[i] = kernel[4 * i] + t * (kernel[4 * i + 1] + t * (kernel[4 * i + 2] + t * kernel[4 * i + 3]));
-        }
-    }
-
-    /** Catmull-Rom weights for offset t, written to {@code w[0..3]}. */
-    static void catmullRom(double t, double[] w) {
-        weights(CATMULL_ROM, t, w);
-    }
-
-    /** Cubic B-spline weights for offset t, written to {@code w[0..3]}. */
-    static void bSpline(double t, double[] w) {
-        weights(B_SPLINE, t, w);
-    }
-
     /** A coordinate clamped to [0, max]; NaN becomes 0 so that no index can leave the grid. */
     static double clampToGrid(double t, int max) {
         return !(t > 0) ? 0 : (t < max ? t : max);

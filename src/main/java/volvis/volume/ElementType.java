@@ -32,11 +32,6 @@ enum ElementType {
         return label;
     }
 
-    /** Whether the samples are stored without conversion. */
-    boolean isDirect() {
-        return this == UINT8 || this == UINT16;
-    }
-
     /** The storage type the samples end up in: 8-bit sources stay 8-bit, all others become 16-bit. */
     VoxelType target() {
         return bytes == 1 ? VoxelType.UINT8 : VoxelType.UINT16;

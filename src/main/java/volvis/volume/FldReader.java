@@ -32,7 +32,7 @@ final class FldReader {
         }
         if (end < 0) {
             throw new VolumeFormatException(file, "no end of header: expected two form feeds (0x0C 0x0C) within the first "
-                    + Math.min(prefix.length, MAX_HEADER_BYTES) + " bytes");
+                    + prefix.length + " bytes");
         }
         HeaderFields h = parse(file, text);
 

@@ -131,19 +131,11 @@ public final class GradientVolume implements GradientField {
         out[2] = trilinear(o + 2, x - ix, y - iy, z - iz);
     }
 
-    /** The length of the trilinearly interpolated gradient at (x, y, z) (SCENE.md's |g|); no allocation. */
+    /** The length of the trilinearly interpolated gradient at (x, y, z) (SCENE.md's |g|). */
     public double interpolatedMagnitude(double x, double y, double z) {
-        x = CubicKernels.clampToGrid(x, dimX - 1);
-        y = CubicKernels.clampToGrid(y, dimY - 1);
-        z = CubicKernels.clampToGrid(z, dimZ - 1);
-        int ix = Math.min((int) x, lastX);
-        int iy = Math.min((int) y, lastY);
-        int iz = Math.min((int) z, lastZ);
-        int o = 3 * (ix + dimX * iy + strideZ * iz);
-        double gx = trilinear(o, x - ix, y - iy, z - iz);
-        double gy = trilinear(o + 1, x - ix, y - iy, z - iz);
-        double gz = trilinear(o + 2, x - ix, y - iy, z - iz);
-        return Math.sqrt(gx * gx + gy * gy + gz * gz);
+        double[] g = new double[3];
+        interpolate(x, y, z, g);
+        return Math.sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
     }
 
     /** One component trilinearly interpolated in the cell whose lower corner's component is at {@code o}. */

@@ -77,24 +77,19 @@ public final class OnTheFlyGradients implements GradientField {
         int py1 = y1 * strideY;
         int pz0 = z0 * strideZ;
         int pz1 = z1 * strideZ;
-        double gx = lerp(lerp(
-                        lerp(dx(py0 + pz0, ax0, bx0, sx0), dx(py0 + pz0, ax1, bx1, sx1), fx),
-                        lerp(dx(py1 + pz0, ax0, bx0, sx0), dx(py1 + pz0, ax1, bx1, sx1), fx), fy),
-                lerp(
-                        lerp(dx(py0 + pz1, ax0, bx0, sx0), dx(py0 + pz1, ax1, bx1, sx1), fx),
-                        lerp(dx(py1 + pz1, ax0, bx0, sx0), dx(py1 + pz1, ax1, bx1, sx1), fx), fy), fz);
-        double gy = lerp(lerp(
-                        lerp(dx(x0 + pz0, ay0, by0, sy0), dx(x1 + pz0, ay0, by0, sy0), fx),
-                        lerp(dx(x0 + pz0, ay1, by1, sy1), dx(x1 + pz0, ay1, by1, sy1), fx), fy),
-                lerp(
-                        lerp(dx(x0 + pz1, ay0, by0, sy0), dx(x1 + pz1, ay0, by0, sy0), fx),
-                        lerp(dx(x0 + pz1, ay1, by1, sy1), dx(x1 + pz1, ay1, by1, sy1), fx), fy), fz);
-        double gz = lerp(lerp(
-                        lerp(dx(x0 + py0, az0, bz0, sz0), dx(x1 + py0, az0, bz0, sz0), fx),
-                        lerp(dx(x0 + py1, az0, bz0, sz0), dx(x1 + py1, az0, bz0, sz0), fx), fy),
-                lerp(
-                        lerp(dx(x0 + py0, az1, bz1, sz1), dx(x1 + py0, az1, bz1, sz1), fx),
-                        lerp(dx(x0 + py1, az1, bz1, sz1), dx(x1 + py1, az1, bz1, sz1), fx), fy), fz);
+        // corners in the order (x0, x1) × (y0 z0, y1 z0, y0 z1, y1 z1), as cellCorners' edges
+        double gx = trilerp(dx(py0 + pz0, ax0, bx0, sx0), dx(py0 + pz0, ax1, bx1, sx1),
+                dx(py1 + pz0, ax0, bx0, sx0), dx(py1 + pz0, ax1, bx1, sx1),
+                dx(py0 + pz1, ax0, bx0, sx0), dx(py0 + pz1, ax1, bx1, sx1),
+                dx(py1 + pz1, ax0, bx0, sx0), dx(py1 + pz1, ax1, bx1, sx1), fx, fy, fz);
+        double gy = trilerp(dx(x0 + pz0, ay0, by0, sy0), dx(x1 + pz0, ay0, by0, sy0),
+                dx(x0 + pz0, ay1, by1, sy1), dx(x1 + pz0, ay1, by1, sy1),
+                dx(x0 + pz1, ay0, by0, sy0), dx(x1 + pz1, ay0, by0, sy0),
+                dx(x0 + pz1, ay1, by1, sy1), dx(x1 + pz1, ay1, by1, sy1), fx, fy, fz);
+        double gz = trilerp(dx(x0 + py0, az0, bz0, sz0), dx(x1 + py0, az0, bz0, sz0),
+                dx(x0 + py1, az0, bz0, sz0), dx(x1 + py1, az0, bz0, sz0),
+                dx(x0 + py0, az1, bz1, sz1), dx(x1 + py0, az1, bz1, sz1),
+                dx(x0 + py1, az1, bz1, sz1), dx(x1 + py1, az1, bz1, sz1), fx, fy, fz);
         out[0] = gx;
         out[1] = gy;
         out[2] = gz;
@@ -211,6 +206,13 @@ public final class OnTheFlyGradients implements GradientField {
 
     private static int clampIndex(int i, int max) {
         return i > max ? max : i;
+    }
+
+    /** Trilinear interpolation of eight corner values (x fastest, then y, then z), lerp by lerp. */
+    private static double trilerp(double c000, double c100, double c010, double c110,
+                                  double c001, double c101, double c011, double c111, double fx, double fy, double fz) {
+        return lerp(lerp(lerp(c000, c100, fx), lerp(c010, c110, fx), fy),
+                lerp(lerp(c001, c101, fx), lerp(c011, c111, fx), fy), fz);
     }
 
     private static double lerp(double a, double b, double t) {

@@ -95,7 +95,7 @@ public final class Phantoms {
         long top = (long) ax * (dims[0] - 1) + (long) ay * (dims[1] - 1) + (long) az * (dims[2] - 1);
         if (ax < 0 || ay < 0 || az < 0 || top > type.maxValue()) {
             throw new IllegalArgumentException("ramp coefficients " + ax + ", " + ay + ", " + az + " on "
-                    + dimsText(dims) + " reach " + top + ", outside " + type.key() + " 0.." + type.maxValue());
+                    + HeaderFields.dimsText(dims) + " reach " + top + ", outside " + type.key() + " 0.." + type.maxValue());
         }
         return fill("ramp", dims, type, (x, y, z) -> (double) ax * x + (double) ay * y + (double) az * z);
     }
@@ -206,7 +206,7 @@ public final class Phantoms {
                 }
             }
         });
-        String name = kind.replace('-', '_') + "_" + dimsText(dims) + "_" + type.key();
+        String name = kind.replace('-', '_') + "_" + HeaderFields.dimsText(dims) + "_" + type.key();
         double[] spacing = {1, 1, 1};
         return bytes != null ? Volume.ofBytes(name, dims, spacing, bytes) : Volume.ofShorts(name, dims, spacing, shorts);
     }
@@ -215,13 +215,9 @@ public final class Phantoms {
         Volume.voxelCount(dims);
         for (int d : dims) {
             if (d < 2) {
-                throw new IllegalArgumentException("phantom dims must be at least 2 per axis, got " + dimsText(dims));
+                throw new IllegalArgumentException("phantom dims must be at least 2 per axis, got " + HeaderFields.dimsText(dims));
             }
         }
-    }
-
-    private static String dimsText(int[] dims) {
-        return dims[0] + "x" + dims[1] + "x" + dims[2];
     }
 
     /**

@@ -94,10 +94,7 @@ final class VoxelDecoder {
         if (integral && min >= 0 && max <= targetMax) {
             return ValueMapping.IDENTITY;
         }
-        if (integral && max - min <= targetMax) {
-            return new ValueMapping(1, min);
-        }
-        if (max == min) {
+        if ((integral && max - min <= targetMax) || max == min) {
             return new ValueMapping(1, min);
         }
         return new ValueMapping((max - min) / targetMax, min);
