@@ -79,11 +79,6 @@ public final class LoadPanel extends JPanel implements ViewerState.Listener {
         grid.add(c, g);
     }
 
-    /** Sets one spacing field (as a user would); for tests and scripts. */
-    public void setSpacing(int axis, double value) {
-        spacing[axis].setValue(value);
-    }
-
     private void applySpacing() {
         if (updating || !state.hasVolume()) {
             return;
@@ -97,8 +92,8 @@ public final class LoadPanel extends JPanel implements ViewerState.Listener {
 
     @Override
     public void stateChanged(ViewerState st, ViewerState.Change change, boolean interactive) {
-        if (!st.hasVolume()) {
-            return;
+        if (!st.hasVolume() || interactive) {
+            return; // nothing here changes while dragging; the drag's final, non-interactive change syncs it
         }
         updating = true;
         try {

@@ -6,7 +6,6 @@ import java.awt.event.ComponentAdapter;
 import java.awt.event.ComponentEvent;
 import java.util.concurrent.CompletableFuture;
 import javax.swing.JPanel;
-import javax.swing.SwingUtilities;
 import volvis.gui.gl.GLImageView;
 import volvis.render.Scene;
 import volvis.volume.Volume;
@@ -104,10 +103,5 @@ public final class RaycastRendererPanel extends JPanel {
         Volume v = s.applySpacing(state.volume());
         double[] ext = {v.extent(0), v.extent(1), v.extent(2)};
         view.setLines(new OrthoCamera(s.view(), ext, s.width(), s.height()).boxEdges(ext));
-    }
-
-    /** Re-runs the overlay on the event thread (e.g. after the spacing changed). */
-    public void refreshOverlay() {
-        SwingUtilities.invokeLater(this::updateOverlay);
     }
 }

@@ -130,9 +130,8 @@ public final class RaycasterPanel extends JPanel implements ViewerState.Listener
         modes.get(m).doClick();
     }
 
-    /** Shows the time of the last frame and lets the interactive settings adapt to it. */
+    /** Shows the time of the last frame. */
     public void showTiming(Frame f) {
-        interactive.frameDone(f);
         double fps = f.millis() > 0 ? 1000.0 / f.millis() : Double.POSITIVE_INFINITY;
         timing.setText(String.format(Locale.ROOT, "%d ms (%.1f fps)%s", f.millis(), fps,
                 f.interactive() ? ", interactive " + f.options().blockSize() + "×" + f.options().blockSize() : ""));
@@ -161,8 +160,8 @@ public final class RaycasterPanel extends JPanel implements ViewerState.Listener
 
     @Override
     public void stateChanged(ViewerState st, ViewerState.Change change, boolean dragging) {
-        if (!st.hasVolume()) {
-            return;
+        if (!st.hasVolume() || dragging) {
+            return; // nothing here changes while dragging; the drag's final, non-interactive change syncs it
         }
         updating = true;
         try {

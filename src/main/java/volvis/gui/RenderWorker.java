@@ -44,19 +44,6 @@ public final class RenderWorker implements AutoCloseable {
         return busy || pending != null;
     }
 
-    /** Waits (at most {@code timeoutMillis}) until no frame is waiting or in flight; true when idle. */
-    public synchronized boolean awaitIdle(long timeoutMillis) throws InterruptedException {
-        long end = System.currentTimeMillis() + timeoutMillis;
-        while (busy || pending != null) {
-            long left = end - System.currentTimeMillis();
-            if (left <= 0) {
-                return false;
-            }
-            wait(left);
-        }
-        return true;
-    }
-
     private synchronized boolean newerRequestWaiting() {
         return pending != null || closed;
     }

@@ -52,10 +52,6 @@ public final class ViewerState {
         listeners.add(Objects.requireNonNull(l));
     }
 
-    public void removeListener(Listener l) {
-        listeners.remove(l);
-    }
-
     /** The volume as read from its file (its own spacing). */
     public Volume volume() {
         return volume;

@@ -49,6 +49,8 @@ public final class VolVisApplication {
     private final RenderWorker worker;
     private final AppMenus menus;
     private int busyCount;
+    /** The volume whose gradients are being computed in the background, or null (one job per volume). */
+    private Volume gradientsPending;
 
     /** Builds the window (on the event thread) with the given frame renderer. */
     public VolVisApplication(FrameRenderer renderer) {
@@ -213,7 +215,7 @@ public final class VolVisApplication {
         return loader.loadScene(file).thenApply(l -> {
             renderPanel.setViewSize(l.scene().width(), l.scene().height());
             frame.pack();
-            return loaded(new VolumeLoader.Loaded(l.volume(), l.file(), l.format(), l.scene()));
+            return loaded(l);
         });
     }
 
@@ -329,9 +331,14 @@ public final class VolVisApplication {
         Volume v = st.spacedVolume();
         // precompute only what the renderer will read: huge volumes get their gradients per sample instead
         if (RaycastRenderer.usesStoredGradients(s, v) && !v.hasGradients()) {
+            if (v == gradientsPending) {
+                return; // its job requests a frame when it is done
+            }
+            gradientsPending = v;
             status.setText("Computing gradients…");
             busy(true);
             CompletableFuture.runAsync(v::gradients).whenComplete((r, e) -> SwingUtilities.invokeLater(() -> {
+                gradientsPending = null;
                 busy(false);
                 if (v == st.spacedVolume()) {
                     worker.request(v, st.scene(), interactive.options(false), false);
@@ -343,6 +350,7 @@ public final class VolVisApplication {
     }
 
     private void frameDone(Frame f) {
+        interactive.frameDone(f);
         renderPanel.show(f);
         raycasterPanel.showTiming(f);
         if (busyCount == 0) {
