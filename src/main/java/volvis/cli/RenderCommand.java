@@ -9,7 +9,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
-import org.apache.commons.math3.stat.descriptive.DescriptiveStatistics;
+import volvis.bench.FrameTiming;
 import volvis.render.ImageFiles;
 import volvis.render.RaycastRenderer;
 import volvis.render.RenderOptions;
@@ -58,14 +58,11 @@ final class RenderCommand implements Command {
 
         int[] frame = renderer.render(scene, options);
         if (repeat > 0) {
-            DescriptiveStatistics millis = new DescriptiveStatistics();
-            for (int i = 0; i < repeat; i++) {
-                long start = System.nanoTime();
-                frame = renderer.render(scene, options);
-                millis.addValue((System.nanoTime() - start) / 1e6);
-            }
+            FrameTiming.Timed<int[]> timed = FrameTiming.measure(() -> renderer.render(scene, options), 0, repeat, repeat, 0);
+            frame = timed.frame();
+            FrameTiming t = timed.timing();
             out.println(String.format(Locale.ROOT, "frames=%d median_ms=%.2f min_ms=%.2f max_ms=%.2f",
-                    repeat, millis.getPercentile(50), millis.getMin(), millis.getMax()));
+                    t.repeats(), t.medianMs(), t.minMs(), t.maxMs()));
         }
         if (output != null) {
             ImageFiles.writePng(frame, scene.width(), scene.height(), output);
