@@ -47,38 +47,28 @@ final class EmptySpace {
     private final int bricksX;
     private final int bricksXY;
 
-    private EmptySpace(EmptySpace e, boolean[] visible, boolean[] dense) {
-        this.dense = dense;
-        this.bricks = e.bricks;
-        this.lower = e.lower;
-        this.upper = e.upper;
-        this.visible = visible;
-        this.clearance = clearance(visible, e.bricks.bricksX(), e.bricks.bricksY(), e.bricks.bricksZ());
-        this.maxX = e.maxX;
-        this.maxY = e.maxY;
-        this.maxZ = e.maxZ;
-        this.lastX = e.lastX;
-        this.lastY = e.lastY;
-        this.lastZ = e.lastZ;
-        this.bricksX = e.bricksX;
-        this.bricksXY = e.bricksXY;
-    }
-
-    private EmptySpace(BrickMinMax bricks, double[] lower, double[] upper, boolean[] visible, Volume v) {
-        this.dense = null;
+    /** visible is null for bounds only (MIP); dense is null unless the classification is composite's. */
+    private EmptySpace(BrickMinMax bricks, double[] lower, double[] upper, boolean[] visible, boolean[] dense,
+                       int maxX, int maxY, int maxZ) {
         this.bricks = bricks;
         this.lower = lower;
         this.upper = upper;
         this.visible = visible;
+        this.dense = dense;
         this.clearance = visible == null ? null : clearance(visible, bricks.bricksX(), bricks.bricksY(), bricks.bricksZ());
-        this.maxX = v.dimX() - 1;
-        this.maxY = v.dimY() - 1;
-        this.maxZ = v.dimZ() - 1;
+        this.maxX = maxX;
+        this.maxY = maxY;
+        this.maxZ = maxZ;
         this.lastX = bricks.bricksX() - 1;
         this.lastY = bricks.bricksY() - 1;
         this.lastZ = bricks.bricksZ() - 1;
         this.bricksX = bricks.bricksX();
         this.bricksXY = bricks.bricksX() * bricks.bricksY();
+    }
+
+    /** These bounds with per-brick visibility (and, for composite, density) flags. */
+    private EmptySpace classified(boolean[] vis, boolean[] full) {
+        return new EmptySpace(bricks, lower, upper, vis, full, maxX, maxY, maxZ);
     }
 
     /** Bounds only (MIP decides per ray with {@link #upper}). */
@@ -94,7 +84,7 @@ final class EmptySpace {
             lo[i] = Math.max(b.min(i) - overshoot * range, v.min()) - margin;
             hi[i] = Math.min(b.max(i) + overshoot * range, v.max()) + margin;
         }
-        return new EmptySpace(b, lo, hi, null, v);
+        return new EmptySpace(b, lo, hi, null, null, v.dimX() - 1, v.dimY() - 1, v.dimZ() - 1);
     }
 
     /** Visible bricks: those whose value bounds meet [from, to] (isosurface, Levoy and Kniss opacity support). */
@@ -103,7 +93,7 @@ final class EmptySpace {
         for (int i = 0; i < vis.length; i++) {
             vis[i] = upper[i] >= from && lower[i] <= to;
         }
-        return withVisible(vis);
+        return classified(vis, null);
     }
 
     /** A brick is dense when at least this fraction of its voxels look visible (by its histogram). */
@@ -120,7 +110,7 @@ final class EmptySpace {
             vis[i] = !table.transparent(lower[i], upper[i]);
             full[i] = vis[i] && visibleShare(table, i) >= DENSE_FRACTION;
         }
-        return new EmptySpace(this, vis, full);
+        return classified(vis, full);
     }
 
     /** The share of brick i's voxels whose histogram bin the table shows, each bin weighed by its visible part. */
@@ -137,10 +127,6 @@ final class EmptySpace {
             }
         }
         return total == 0 ? 0 : seen / total;
-    }
-
-    private EmptySpace withVisible(boolean[] vis) {
-        return new EmptySpace(this, vis, null);
     }
 
     /**
