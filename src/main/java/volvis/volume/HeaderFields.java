@@ -107,6 +107,24 @@ final class HeaderFields {
         }
     }
 
+    /** The whole number under {@code key}, or {@code fallback} when the header has no such key. */
+    long optionalLong(String key, long fallback) throws VolumeFormatException {
+        return has(key) ? parseLong(key, require(key, "")) : fallback;
+    }
+
+    /**
+     * The data file {@code name} beside the header {@code file}, which must exist; the error names the
+     * header key it came from.
+     */
+    Path dataFileBeside(String key, String name, Path file) throws VolumeFormatException {
+        Path parent = file.toAbsolutePath().getParent();
+        Path data = parent == null ? Path.of(name) : parent.resolve(name);
+        if (!Files.isRegularFile(data)) {
+            throw error(key, "data file '" + name + "' not found (looked for " + data + ")");
+        }
+        return data;
+    }
+
     double parseDouble(String key, String text) throws VolumeFormatException {
         try {
             double d = Double.parseDouble(text.trim());

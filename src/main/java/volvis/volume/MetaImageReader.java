@@ -51,7 +51,7 @@ final class MetaImageReader {
                 : h.optionalBoolean("ElementByteOrderMSB", false);
         ByteOrder order = msb ? ByteOrder.BIG_ENDIAN : ByteOrder.LITTLE_ENDIAN;
         boolean compressed = h.optionalBoolean("CompressedData", false);
-        long headerSize = h.has("HeaderSize") ? h.parseLong("HeaderSize", h.require("HeaderSize", "")) : 0;
+        long headerSize = h.optionalLong("HeaderSize", 0);
         if (headerSize < -1) {
             throw h.error("HeaderSize", "expected -1 (data at the end) or a byte count >= 0, got " + headerSize);
         }
@@ -194,11 +194,6 @@ final class MetaImageReader {
             throw h.error("ElementDataFile", "'" + name + "': data split over several files is not supported; expected"
                     + " LOCAL or one file name");
         }
-        Path parent = file.toAbsolutePath().getParent();
-        Path data = parent == null ? Path.of(name) : parent.resolve(name);
-        if (!Files.isRegularFile(data)) {
-            throw h.error("ElementDataFile", "data file '" + name + "' not found (looked for " + data + ")");
-        }
-        return data;
+        return h.dataFileBeside("ElementDataFile", name, file);
     }
 }

@@ -50,12 +50,12 @@ final class NrrdReader {
         };
         ByteOrder order = endian(h, type);
         double[] spacing = spacing(h);
-        long byteSkip = h.has("byte skip") ? h.parseLong("byte skip", h.require("byte skip", "")) : 0;
+        long byteSkip = h.optionalLong("byte skip", 0);
         if (byteSkip < -1 || (byteSkip == -1 && gzip)) {
             throw h.error("byte skip", "expected a byte count >= 0" + (gzip ? "" : " or -1 (data at the end)")
                     + ", got " + byteSkip + (gzip && byteSkip == -1 ? " (-1 needs encoding raw)" : ""));
         }
-        long lineSkip = h.has("line skip") ? h.parseLong("line skip", h.require("line skip", "")) : 0;
+        long lineSkip = h.optionalLong("line skip", 0);
         if (lineSkip < 0) {
             throw h.error("line skip", "expected a line count >= 0, got " + lineSkip);
         }
@@ -219,12 +219,7 @@ final class NrrdReader {
         if (name.isEmpty() || name.startsWith("LIST") || name.contains("%") || HeaderFields.tokens(name).length > 1) {
             throw h.error("data file", "'" + name + "': data split over several files is not supported; expected one file name");
         }
-        Path parent = file.toAbsolutePath().getParent();
-        Path data = parent == null ? Path.of(name) : parent.resolve(name);
-        if (!Files.isRegularFile(data)) {
-            throw h.error("data file", "data file '" + name + "' not found (looked for " + data + ")");
-        }
-        return data;
+        return h.dataFileBeside("data file", name, file);
     }
 
     /** The offset after {@code lines} more newlines from {@code from} (line skip). */

@@ -1,7 +1,6 @@
 package volvis.volume;
 
 import java.io.IOException;
-import java.io.InputStream;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.nio.file.Files;
@@ -106,16 +105,16 @@ final class RawNames {
         if (named != null) {
             out.add(named);
         }
-        byte[] head;
-        try (InputStream in = Files.newInputStream(file)) {
-            head = in.readNBytes(12);
-        }
-        for (VoxelType t : VoxelType.values()) {
-            if (head.length >= 6) {
-                ByteBuffer b = ByteBuffer.wrap(head).order(ByteOrder.LITTLE_ENDIAN);
-                addIfFits(out, new long[] {b.getShort(0) & 0xFFFF, b.getShort(2) & 0xFFFF, b.getShort(4) & 0xFFFF}, t, 6, size);
-                if (head.length == 12) {
-                    addIfFits(out, new long[] {b.getInt(0), b.getInt(4), b.getInt(8)}, t, 12, size);
+        byte[] head = HeaderFields.readPrefix(file, 12);
+        if (head.length >= 6) {
+            int[] dims16 = DatReader.headerDims(head); // a .dat-like header of three uint16
+            long[] shortDims = {dims16[0], dims16[1], dims16[2]};
+            ByteBuffer b = ByteBuffer.wrap(head).order(ByteOrder.LITTLE_ENDIAN);
+            long[] intDims = head.length == 12 ? new long[] {b.getInt(0), b.getInt(4), b.getInt(8)} : null;
+            for (VoxelType t : VoxelType.values()) {
+                addIfFits(out, shortDims, t, 6, size);
+                if (intDims != null) {
+                    addIfFits(out, intDims, t, 12, size);
                 }
             }
         }
