@@ -46,7 +46,7 @@ public final class BenchReport {
                 BenchSetting.trim(plan.truthStepVoxels()), BenchSetting.trim(plan.referenceStepVoxels())));
         md.append("## Raw sampling speed (one thread)\n\n");
         md.append("Volume: ").append(result.throughputVolume()).append(", positions along random rays 0.5 voxel apart, "
-                + "median of 9 runs after 5 warm-ups.\n\n");
+                + "median of " + SamplerThroughput.RUNS + " runs after " + SamplerThroughput.WARMUPS + " warm-ups.\n\n");
         md.append("| filter | ns/sample | Msamples/s per thread | best whole-frame Msamples/s (").append(result.threads())
                 .append(" threads, step rows, block 1) |\n|---|---|---|---|\n");
         for (Filter f : Filter.values()) {

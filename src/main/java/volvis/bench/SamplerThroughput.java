@@ -17,6 +17,10 @@ import volvis.volume.Volume;
  * its call site stays monomorphic.
  */
 public final class SamplerThroughput {
+    /** The bench's untimed and timed runs per filter (the report quotes them). */
+    public static final int WARMUPS = 5;
+    public static final int RUNS = 9;
+
     private static volatile double sink;
 
     private SamplerThroughput() {

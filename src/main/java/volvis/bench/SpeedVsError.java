@@ -67,7 +67,8 @@ public final class SpeedVsError {
         }
         Map<Filter, Double> ns = new EnumMap<>(Filter.class);
         for (Filter f : Filter.values()) {
-            ns.put(f, SamplerThroughput.nanosPerSample(throughputVolume, f, plan.throughputSamples(), 5, 9));
+            ns.put(f, SamplerThroughput.nanosPerSample(throughputVolume, f, plan.throughputSamples(),
+                    SamplerThroughput.WARMUPS, SamplerThroughput.RUNS));
             log.printf(Locale.ROOT, "sampler %s: %.2f ns/sample%n", f.key(), ns.get(f));
         }
         return new Result(plan, machine, threads, rows, checks, ns, throughputVolume.toString(),
