@@ -14,6 +14,7 @@ import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.BooleanSupplier;
 import volvis.volume.BrickedVoxels;
+import volvis.volume.Filter;
 import volvis.volume.GradientField;
 import volvis.volume.GradientVolume;
 import volvis.volume.OnTheFlyGradients;
@@ -229,9 +230,10 @@ public final class RaycastRenderer {
         if (mode == Mode.SLICER || mode == Mode.LMIP) {
             return null;
         }
+        Filter filter = scene.interpolation();
         SpaceCache b = boundsCache;
-        if (b == null || b.volume != spaced || b.key != scene.interpolation()) {
-            b = new SpaceCache(spaced, scene.interpolation(), EmptySpace.bounds(spaced, scene.interpolation()));
+        if (b == null || !b.isFor(spaced, filter, null)) {
+            b = new SpaceCache(spaced, filter, null, EmptySpace.bounds(spaced, filter));
             boundsCache = b;
         }
         EmptySpace bounds = b.space;
@@ -246,8 +248,7 @@ public final class RaycastRenderer {
             default -> throw new IllegalStateException(mode.toString());
         };
         SpaceCache c = spaceCache;
-        if (c != null && c.volume == spaced && c.key.equals(key)
-                && c.filter == scene.interpolation()) {
+        if (c != null && c.isFor(spaced, filter, key)) {
             return c.space;
         }
         EmptySpace space = switch (mode) {
@@ -268,16 +269,17 @@ public final class RaycastRenderer {
             }
             default -> throw new IllegalStateException(mode.toString());
         };
-        spaceCache = new SpaceCache(spaced, key, space, scene.interpolation());
+        spaceCache = new SpaceCache(spaced, filter, key, space);
         return space;
     }
 
     private record GradientCache(Volume volume, GradientField source, double largest) {
     }
 
-    private record SpaceCache(Volume volume, Object key, EmptySpace space, Object filter) {
-        SpaceCache(Volume volume, Object key, EmptySpace space) {
-            this(volume, key, space, null);
+    /** Empty space built for a volume, filter and classification key (null: the bounds alone). */
+    private record SpaceCache(Volume volume, Filter filter, Object key, EmptySpace space) {
+        boolean isFor(Volume v, Filter f, Object k) {
+            return volume == v && filter == f && Objects.equals(key, k);
         }
     }
 
