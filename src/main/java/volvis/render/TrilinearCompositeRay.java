@@ -11,20 +11,27 @@ import volvis.volume.GradientVolume;
  * {@code composite} in its most common form, in one loop: front to back, the trilinear filter over 8- or
  * 16-bit voxels, a tabulated transfer table, unshaded or shaded with trilinear gradients. It does what
  * {@link CompositeRay} does through {@link VoxelCursor}, {@link TransferTable#lookup} and
- * {@link Frame#shade}, with the same operations in the same order (so every pixel is bit-identical;
- * {@code TrilinearCompositeRayTest} compares the two), and less around them:
+ * {@link Frame#shade}, in fewer instructions per sample ({@code TrilinearCompositeRayTest} compares the two
+ * ray by ray, within 1e-5 per channel):
  * <ul>
+ *   <li>positions are fixed point (2^-40 voxel), so a sample's cell and weights are shifts and masks, and the
+ *       trilinear value is integer arithmetic with weights exact to 2^-23: no conversion to floating point until
+ *       the transfer table, whose interval (its nodes are a power of two apart) is a shift of the value;</li>
  *   <li>the eight corners are read at every sample as integers (8-bit voxels two at a time), not kept per
  *       cell: the cell-change test that keeping them needs mispredicts about every other sample at step 0.5,
  *       which measured slower than the reads (the cell is kept for shaded samples outside dense bricks, where
  *       one cell test also serves the corner gradients, and for a voxel layout other than x-fastest);</li>
  *   <li>outside dense bricks a sample whose cell's corner range the table maps to α' = 0 throughout is
- *       skipped before anything becomes floating point (two lookups by voxel value,
- *       {@link TransferTable.VoxelRanges}); in a dense brick (most of its voxels in values the table shows,
- *       {@link EmptySpace#dense}) that test would rarely skip anything and is left out: a transparent sample
- *       there is composited with weight 0, which adds exactly nothing;</li>
- *   <li>with shading, a cell's eight corner gradients are fetched once ({@link GradientField#cellCorners})
- *       and only when a visible sample needs them, and share the sample's cell and fractions;</li>
+ *       skipped before anything else (two lookups by voxel value, {@link TransferTable.VoxelRanges}); in a
+ *       dense brick (most of its voxels in values the table shows, {@link EmptySpace#dense}) that test would
+ *       rarely skip anything and is left out: a transparent sample there is composited with weight 0, which
+ *       adds exactly nothing;</li>
+ *   <li>with shading, stored gradients are interpolated in float (as they are stored) in dense bricks, and
+ *       elsewhere a cell's eight corner gradients are fetched once ({@link GradientField#cellCorners}) and
+ *       only when a visible sample needs them; the shading is inline (as a method the JIT would not inline it,
+ *       and a call per sample spills the loop's registers);</li>
+ *   <li>compositing keeps the transmittance T = 1 − A, T ← T·(1 − α'), one multiplication on the chain from
+ *       one sample to the next instead of three operations;</li>
  *   <li>clamping is decided per brick run, and the table lookup and compositing work on locals.</li>
  * </ul>
  * Mutable per-ray state: one instance per worker thread.
@@ -32,6 +39,13 @@ import volvis.volume.GradientVolume;
 final class TrilinearCompositeRay implements RayFunction {
     /** Two adjacent 8-bit voxels, x and x + 1, in one read. */
     private static final VarHandle PAIR = MethodHandles.byteArrayViewVarHandle(short[].class, ByteOrder.LITTLE_ENDIAN);
+
+    /** Bits below the voxel unit of a sample position: 2^-40 per step drifts far less than EmptySpace's margin. */
+    private static final int POSITION_BITS = 40;
+    private static final double POSITION_ONE = 0x1p40;
+    private static final double POSITION_UNIT = 0x1p-40;
+    /** Bits below the unit of an interpolation weight and of an interpolated value. */
+    static final int FRACTION_BITS = 23;
 
     private final byte[] bytes;
     private final short[] shorts;
@@ -48,11 +62,21 @@ final class TrilinearCompositeRay implements RayFunction {
     private final int lastX;
     private final int lastY;
     private final int lastZ;
+    /** 1, or 0 along an axis of one voxel: a cell's upper corner is the lower one plus this. */
+    private final int nextX;
+    private final int nextY;
+    private final int nextZ;
+    /** The largest position along each axis, in fixed point. */
+    private final long limitX;
+    private final long limitY;
+    private final long limitZ;
 
     private final double[] nodes;
-    private final double tableOrigin;
-    private final double invDelta;
-    private final int intervals;
+    /** The table's first node, and its interval as a shift, in the fixed point of a value. */
+    private final long tableOrigin;
+    private final int tableShift;
+    private final double tableFraction;
+    private final int lastInterval;
     private final TransferTable.VoxelRanges ranges;
 
     private final double bgR;
@@ -81,14 +105,15 @@ final class TrilinearCompositeRay implements RayFunction {
     private int gradientX = -1;
     private int gradientY = -1;
     private int gradientZ = -1;
-    private double v00;
-    private double d00;
-    private double v10;
-    private double d10;
-    private double v01;
-    private double d01;
-    private double v11;
-    private double d11;
+    // its eight voxels (edge y z: 00, 10, 01, 11; x suffix: the voxel at x + 1)
+    private int cell00;
+    private int cell00x;
+    private int cell10;
+    private int cell10x;
+    private int cell01;
+    private int cell01x;
+    private int cell11;
+    private int cell11x;
 
     /** Whether {@code frame} is one this loop renders (else {@link CompositeRay} does). */
     static boolean applies(Frame frame) {
@@ -96,8 +121,14 @@ final class TrilinearCompositeRay implements RayFunction {
                 && frame.options.compositingOrder() == CompositingOrder.FRONT_TO_BACK
                 && frame.sampler.trilinearVoxels() != null
                 && frame.transferTable != null && frame.transferTable.tabulated()
+                && tableShift(frame.transferTable) >= 0 && tableShift(frame.transferTable) < 48
                 && (!frame.shader.enabled() || (frame.gradients != null && !frame.nearestGradients))
                 && !Boolean.getBoolean("volvis.genericComposite"); // for before/after measurements
+    }
+
+    /** How far a fixed-point value shifts to its table interval (the node spacing is a power of two). */
+    private static int tableShift(TransferTable table) {
+        return FRACTION_BITS - Math.getExponent(table.invDelta());
     }
 
     TrilinearCompositeRay(Frame frame) {
@@ -116,11 +147,18 @@ final class TrilinearCompositeRay implements RayFunction {
         this.lastX = Math.max(maxX - 1, 0);
         this.lastY = Math.max(maxY - 1, 0);
         this.lastZ = Math.max(maxZ - 1, 0);
+        this.nextX = Math.min(maxX, 1);
+        this.nextY = Math.min(maxY, 1);
+        this.nextZ = Math.min(maxZ, 1);
+        this.limitX = (long) maxX << POSITION_BITS;
+        this.limitY = (long) maxY << POSITION_BITS;
+        this.limitZ = (long) maxZ << POSITION_BITS;
         TransferTable table = frame.transferTable;
         this.nodes = table.interpolationNodes();
-        this.tableOrigin = table.origin();
-        this.invDelta = table.invDelta();
-        this.intervals = table.intervals();
+        this.tableShift = tableShift(table);
+        this.tableOrigin = (long) table.origin() << FRACTION_BITS;
+        this.tableFraction = Math.scalb(1.0, -tableShift);
+        this.lastInterval = table.intervals() - 1;
         this.ranges = table.voxelRanges(frame.volume.min(), frame.volume.max());
         this.bgR = frame.backgroundR;
         this.bgG = frame.backgroundG;
@@ -141,10 +179,18 @@ final class TrilinearCompositeRay implements RayFunction {
         double r = 0;
         double g = 0;
         double b = 0;
-        double opacity = 0;
+        double transmittance = 1;
+        double stopTransmittance = 1 - earlyTermination;
         double rx = EmptySpace.reciprocal(dx); // for the brick runs, once per ray
         double ry = EmptySpace.reciprocal(dy);
         double rz = EmptySpace.reciprocal(dz);
+        // positions in fixed point: sample k is exactly X0 + k·DX, whether or not runs before it were skipped
+        long fx0 = Math.round(x0 * POSITION_ONE);
+        long fy0 = Math.round(y0 * POSITION_ONE);
+        long fz0 = Math.round(z0 * POSITION_ONE);
+        long fdx = Math.round(dx * POSITION_ONE);
+        long fdy = Math.round(dy * POSITION_ONE);
+        long fdz = Math.round(dz * POSITION_ONE);
         int k = 0;
         while (k < count) {
             int end = count;
@@ -160,28 +206,37 @@ final class TrilinearCompositeRay implements RayFunction {
                 }
                 dense = space.dense(brick);
             }
-            // x0 + k·dx is monotone in k (rounding included), so a run whose first and last samples lie in
-            // the volume needs no clamping at all: the test is per run, not per sample
-            boolean clamp = !(inside(x0 + k * dx, y0 + k * dy, z0 + k * dz)
-                    && inside(x0 + (end - 1) * dx, y0 + (end - 1) * dy, z0 + (end - 1) * dz));
-            for (; k < end; k++) {
-                double x = x0 + k * dx;
-                double y = y0 + k * dy;
-                double z = z0 + k * dz;
+            long px = fx0 + k * fdx;
+            long py = fy0 + k * fdy;
+            long pz = fz0 + k * fdz;
+            // positions are linear in k, so a run whose first and last samples lie in the volume needs no
+            // clamping at all: the test is per run, not per sample
+            int last = end - 1 - k;
+            boolean clamp = !(inside(px, py, pz) && inside(px + last * fdx, py + last * fdy, pz + last * fdz));
+            for (; k < end; k++, px += fdx, py += fdy, pz += fdz) {
+                long x = px;
+                long y = py;
+                long z = pz;
                 if (clamp) {
-                    x = x < 0 ? 0 : (x > maxX ? maxX : x);
-                    y = y < 0 ? 0 : (y > maxY ? maxY : y);
-                    z = z < 0 ? 0 : (z > maxZ ? maxZ : z);
+                    x = Math.max(0, Math.min(x, limitX));
+                    y = Math.max(0, Math.min(y, limitY));
+                    z = Math.max(0, Math.min(z, limitZ));
                 }
                 // on the far face: fraction 1 of the last cell, as the samplers do
-                int ix = Math.min((int) x, lastX);
-                int iy = Math.min((int) y, lastY);
-                int iz = Math.min((int) z, lastZ);
-                double fx;
-                double c00;
-                double c10;
-                double c01;
-                double c11;
+                int ix = Math.min((int) (x >> POSITION_BITS), lastX);
+                int iy = Math.min((int) (y >> POSITION_BITS), lastY);
+                int iz = Math.min((int) (z >> POSITION_BITS), lastZ);
+                long fx = (x - ((long) ix << POSITION_BITS)) >> (POSITION_BITS - FRACTION_BITS);
+                long fy = (y - ((long) iy << POSITION_BITS)) >> (POSITION_BITS - FRACTION_BITS);
+                long fz = (z - ((long) iz << POSITION_BITS)) >> (POSITION_BITS - FRACTION_BITS);
+                int a00;
+                int b00;
+                int a10;
+                int b10;
+                int a01;
+                int b01;
+                int a11;
+                int b11;
                 if (linear && (dense || !shading)) {
                     // the corners read at every sample: cheaper than keeping the cell, whose change test
                     // mispredicts about every other sample at step 0.5 (shaded samples in mixed bricks keep
@@ -190,14 +245,6 @@ final class TrilinearCompositeRay implements RayFunction {
                     int i10 = i00 + strideY;
                     int i01 = i00 + strideZ;
                     int i11 = i10 + strideZ;
-                    int a00;
-                    int b00;
-                    int a10;
-                    int b10;
-                    int a01;
-                    int b01;
-                    int a11;
-                    int b11;
                     if (bytes != null) {
                         // x and x + 1 in one little-endian 16-bit read
                         int p00 = (short) PAIR.get(bytes, i00);
@@ -232,11 +279,6 @@ final class TrilinearCompositeRay implements RayFunction {
                             continue;
                         }
                     }
-                    fx = x - ix;
-                    c00 = lerp(a00, b00, fx);
-                    c10 = lerp(a10, b10, fx);
-                    c01 = lerp(a01, b01, fx);
-                    c11 = lerp(a11, b11, fx);
                 } else {
                     // keep the current cell, and skip it when it is transparent
                     if (((ix ^ cellX) | (iy ^ cellY) | (iz ^ cellZ)) != 0) { // one branch, not three
@@ -245,25 +287,29 @@ final class TrilinearCompositeRay implements RayFunction {
                     if (cellTransparent) {
                         continue;
                     }
-                    fx = x - ix;
-                    c00 = v00 + d00 * fx;
-                    c10 = v10 + d10 * fx;
-                    c01 = v01 + d01 * fx;
-                    c11 = v11 + d11 * fx;
+                    a00 = cell00;
+                    b00 = cell00x;
+                    a10 = cell10;
+                    b10 = cell10x;
+                    a01 = cell01;
+                    b01 = cell01x;
+                    a11 = cell11;
+                    b11 = cell11x;
                 }
-                double fy = y - iy;
-                double fz = z - iz;
-                double c0 = c00 + (c10 - c00) * fy;
-                double c1 = c01 + (c11 - c01) * fy;
-                double value = c0 + (c1 - c0) * fz;
+                // trilinear in fixed point (FRACTION_BITS below the unit): every step stays between its two
+                // ends, so the value lies in the corners' range, as in exact arithmetic
+                long c00 = ((long) a00 << FRACTION_BITS) + (b00 - a00) * fx;
+                long c10 = ((long) a10 << FRACTION_BITS) + (b10 - a10) * fx;
+                long c01 = ((long) a01 << FRACTION_BITS) + (b01 - a01) * fx;
+                long c11 = ((long) a11 << FRACTION_BITS) + (b11 - a11) * fx;
+                long c0 = c00 + (((c10 - c00) * fy) >> FRACTION_BITS);
+                long c1 = c01 + (((c11 - c01) * fy) >> FRACTION_BITS);
+                long value = c0 + (((c1 - c0) * fz) >> FRACTION_BITS);
 
-                double t = (value - tableOrigin) * invDelta;
-                t = t > 0 ? (t < intervals ? t : intervals) : 0;
-                int i = (int) t;
-                if (i == intervals) {
-                    i--;
-                }
-                double f = t - i;
+                // the table's nodes are a power-of-two apart: the interval is a shift of the value
+                long u = Math.max(value - tableOrigin, 0);
+                int i = Math.min((int) (u >> tableShift), lastInterval);
+                double f = (u - ((long) i << tableShift)) * tableFraction;
                 int o = 8 * i;
                 double[] n = nodes;
                 double red = n[o] + f * n[o + 1];
@@ -274,128 +320,112 @@ final class TrilinearCompositeRay implements RayFunction {
                     if (!(alpha > 0)) {
                         continue;
                     }
-                    double[] c = shaded;
-                    c[0] = red;
-                    c[1] = green;
-                    c[2] = blue;
-                    // stored gradients are read like the voxels in a dense brick; per-sample ones keep the cell
-                    shade(ix, iy, iz, fx, fy, fz, c, dense && storedGradients != null);
-                    red = c[0];
-                    green = c[1];
-                    blue = c[2];
+                    // shaded here, not in a method of its own: the JIT would not inline one that large, and a
+                    // call per visible sample spills every register of the loop
+                    // the gradient's weights from the full position (a normal where |g| is small is sensitive)
+                    double sx = (x - ((long) ix << POSITION_BITS)) * POSITION_UNIT;
+                    double sy = (y - ((long) iy << POSITION_BITS)) * POSITION_UNIT;
+                    double sz = (z - ((long) iz << POSITION_BITS)) * POSITION_UNIT;
+                    double gx;
+                    double gy;
+                    double gz;
+                    if (dense && storedGradients != null) {
+                        // stored gradients, read at every sample like the voxels of a dense brick
+                        // (in float, as they are stored: the weights' rounding to float moves a normal by ~1e-7)
+                        float[] sg = storedGradients;
+                        int go = 3 * (ix + strideY * iy + strideZ * iz);
+                        float tx = (float) sx;
+                        float ty = (float) sy;
+                        float tz = (float) sz;
+                        gx = storedComponent(sg, go, tx, ty, tz);
+                        gy = storedComponent(sg, go + 1, tx, ty, tz);
+                        gz = storedComponent(sg, go + 2, tx, ty, tz);
+                    } else {
+                        // per-sample gradients (and stored ones outside dense bricks) keep the cell
+                        double[] corners = gradientCorners;
+                        if (((ix ^ gradientX) | (iy ^ gradientY) | (iz ^ gradientZ)) != 0) {
+                            gradients.cellCorners(ix, iy, iz, corners);
+                            gradientX = ix;
+                            gradientY = iy;
+                            gradientZ = iz;
+                        }
+                        gx = GradientField.interpolateCell(corners, 0, sx, sy, sz);
+                        gy = GradientField.interpolateCell(corners, 1, sx, sy, sz);
+                        gz = GradientField.interpolateCell(corners, 2, sx, sy, sz);
+                    }
+                    double magnitude = Math.sqrt(gx * gx + gy * gy + gz * gz);
+                    if (magnitude > Frame.SHADING_EPSILON) {
+                        double[] c = shaded;
+                        c[0] = red;
+                        c[1] = green;
+                        c[2] = blue;
+                        double nDotL = Math.abs(gx * wx + gy * wy + gz * wz) / magnitude;
+                        shader.shade(c, Math.min(nDotL, 1));
+                        red = c[0];
+                        green = c[1];
+                        blue = c[2];
+                    }
                 }
                 // unshaded, α' = 0 adds exactly nothing (weight 0, colours finite): no branch on it
-                double weight = (1 - opacity) * alpha;
+                double weight = transmittance * alpha;
                 r += weight * red;
                 g += weight * green;
                 b += weight * blue;
-                opacity += weight;
-                if (opacity >= earlyTermination) {
+                transmittance *= 1 - alpha;
+                if (transmittance <= stopTransmittance) {
                     k = count;
                     break;
                 }
             }
         }
-        double rest = 1 - opacity;
+        double rest = transmittance;
         rgb[0] = r + rest * bgR;
         rgb[1] = g + rest * bgG;
         rgb[2] = b + rest * bgB;
     }
 
-    /** a + (b − a)·t, the samplers' lerp (the integer difference is exact, as theirs in double). */
-    private static double lerp(int a, int b, double t) {
-        return a + (double) (b - a) * t;
+    private boolean inside(long x, long y, long z) {
+        return x >= 0 && x <= limitX && y >= 0 && y <= limitY && z >= 0 && z <= limitZ;
     }
 
-    private boolean inside(double x, double y, double z) {
-        return x >= 0 && x <= maxX && y >= 0 && y <= maxY && z >= 0 && z <= maxZ;
-    }
-
-    /** Reads the cell with lower corner (ix, iy, iz): its transparency first, its values only if it is not. */
+    /**
+     * Reads the cell with lower corner (ix, iy, iz), and whether the table is transparent on it. Called on a
+     * cell change only; inlined into the loop it measured 7 % slower (CT + Phong), so it is left to stay a call.
+     */
     private void load(int ix, int iy, int iz) {
         cellX = ix;
         cellY = iy;
         cellZ = iz;
         int ax = xOffset[ix];
-        int bx = xOffset[ix < maxX ? ix + 1 : ix];
-        int ay = yOffset[iy];
-        int by = yOffset[iy < maxY ? iy + 1 : iy];
-        int az = zOffset[iz];
-        int bz = zOffset[iz < maxZ ? iz + 1 : iz];
-        int i00 = ay + az;
-        int i10 = by + az;
-        int i01 = ay + bz;
-        int i11 = by + bz;
-        int a00 = voxel(i00 + ax);
-        int b00 = voxel(i00 + bx);
-        int a10 = voxel(i10 + ax);
-        int b10 = voxel(i10 + bx);
-        int a01 = voxel(i01 + ax);
-        int b01 = voxel(i01 + bx);
-        int a11 = voxel(i11 + ax);
-        int b11 = voxel(i11 + bx);
-        int lo = Math.min(Math.min(Math.min(a00, b00), Math.min(a10, b10)),
-                Math.min(Math.min(a01, b01), Math.min(a11, b11)));
-        int hi = Math.max(Math.max(Math.max(a00, b00), Math.max(a10, b10)),
-                Math.max(Math.max(a01, b01), Math.max(a11, b11)));
+        int bx = xOffset[ix + nextX];
+        int i00 = yOffset[iy] + zOffset[iz];
+        int i10 = yOffset[iy + nextY] + zOffset[iz];
+        int i01 = yOffset[iy] + zOffset[iz + nextZ];
+        int i11 = yOffset[iy + nextY] + zOffset[iz + nextZ];
+        int a00 = cell00 = voxel(i00 + ax);
+        int b00 = cell00x = voxel(i00 + bx);
+        int a10 = cell10 = voxel(i10 + ax);
+        int b10 = cell10x = voxel(i10 + bx);
+        int a01 = cell01 = voxel(i01 + ax);
+        int b01 = cell01x = voxel(i01 + bx);
+        int a11 = cell11 = voxel(i11 + ax);
+        int b11 = cell11x = voxel(i11 + bx);
+        int lo = Math.min(Math.min(Math.min(a00, b00), Math.min(a10, b10)), Math.min(Math.min(a01, b01), Math.min(a11, b11)));
+        int hi = Math.max(Math.max(Math.max(a00, b00), Math.max(a10, b10)), Math.max(Math.max(a01, b01), Math.max(a11, b11)));
         cellTransparent = ranges.transparent(lo, hi);
-        if (cellTransparent) {
-            return;
-        }
-        // integer differences are exact, so these equal the samplers' (b − a) in double
-        v00 = a00;
-        d00 = b00 - a00;
-        v10 = a10;
-        d10 = b10 - a10;
-        v01 = a01;
-        d01 = b01 - a01;
-        v11 = a11;
-        d11 = b11 - a11;
     }
 
-    /** Shades rgb as {@link Frame#shade} does, with the gradient interpolated in the current cell. */
-    private void shade(int ix, int iy, int iz, double fx, double fy, double fz, double[] rgb, boolean dense) {
-        double gx;
-        double gy;
-        double gz;
-        if (dense) {
-            // stored gradients, read at every sample like the voxels of a dense brick (no cell test to mispredict)
-            float[] g = storedGradients;
-            int o = 3 * (ix + strideY * iy + strideZ * iz);
-            gx = storedComponent(g, o, fx, fy, fz);
-            gy = storedComponent(g, o + 1, fx, fy, fz);
-            gz = storedComponent(g, o + 2, fx, fy, fz);
-        } else {
-            double[] corners = gradientCorners;
-            if (((ix ^ gradientX) | (iy ^ gradientY) | (iz ^ gradientZ)) != 0) {
-                gradients.cellCorners(ix, iy, iz, corners);
-                gradientX = ix;
-                gradientY = iy;
-                gradientZ = iz;
-            }
-            gx = GradientField.interpolateCell(corners, 0, fx, fy, fz);
-            gy = GradientField.interpolateCell(corners, 1, fx, fy, fz);
-            gz = GradientField.interpolateCell(corners, 2, fx, fy, fz);
-        }
-        double magnitude = Math.sqrt(gx * gx + gy * gy + gz * gz);
-        if (!(magnitude > Frame.SHADING_EPSILON)) {
-            return;
-        }
-        double nDotL = Math.abs(gx * wx + gy * wy + gz * wz) / magnitude;
-        shader.shade(rgb, Math.min(nDotL, 1));
-    }
-
-    /** One component of the stored gradient, as {@code GradientVolume.interpolate} forms it (x differences in float). */
-    private double storedComponent(float[] g, int o, double fx, double fy, double fz) {
+    /** One component of the stored gradient, trilinear in float in the cell whose lower corner's component is at o. */
+    private float storedComponent(float[] g, int o, float fx, float fy, float fz) {
         int sx = 3;
         int sy = 3 * strideY;
         int sz = 3 * strideZ;
-        double c00 = g[o] + fx * (g[o + sx] - g[o]);
-        double c10 = g[o + sy] + fx * (g[o + sx + sy] - g[o + sy]);
-        double c01 = g[o + sz] + fx * (g[o + sx + sz] - g[o + sz]);
-        double c11 = g[o + sy + sz] + fx * (g[o + sx + sy + sz] - g[o + sy + sz]);
-        double c0 = c00 + fy * (c10 - c00);
-        double c1 = c01 + fy * (c11 - c01);
+        float c00 = g[o] + fx * (g[o + sx] - g[o]);
+        float c10 = g[o + sy] + fx * (g[o + sx + sy] - g[o + sy]);
+        float c01 = g[o + sz] + fx * (g[o + sx + sz] - g[o + sz]);
+        float c11 = g[o + sy + sz] + fx * (g[o + sx + sy + sz] - g[o + sy + sz]);
+        float c0 = c00 + fy * (c10 - c00);
+        float c1 = c01 + fy * (c11 - c01);
         return c0 + fz * (c1 - c0);
     }
 

@@ -105,7 +105,8 @@ class CompositeRayTest {
             double[] exactFront = r.renderColors(s, exact());
             double[] exactBack = r.renderColors(s, exact().withCompositingOrder(CompositingOrder.BACK_TO_FRONT));
             for (int i = 0; i < exactFront.length; i++) {
-                assertEquals(exactFront[i], exactBack[i], 1e-9, "without early termination the orders agree exactly");
+                // up to rounding: front to back takes the fixed-point loop (TrilinearCompositeRayTest's tolerance)
+                assertEquals(exactFront[i], exactBack[i], 1e-5, "without early termination the orders agree");
             }
         }
     }

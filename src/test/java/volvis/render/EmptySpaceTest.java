@@ -218,8 +218,11 @@ class EmptySpaceTest {
                 RenderOptions options = RenderOptions.full().withThreads(2);
                 double[] expected = plain.renderColors(s, options);
                 double[] actual = skipping.renderColors(s, options);
+                // composite + shading reads stored gradients in float in dense bricks, which exist only with
+                // skipping (1e-7 apart at most); a skipped visible sample moves a channel far more
+                double tolerance = mode == Mode.COMPOSITE ? 1e-7 : 1e-9;
                 for (int i = 0; i < expected.length; i++) {
-                    assertEquals(expected[i], actual[i], 1e-9, mode + " " + f + " trial " + trial + " channel " + i);
+                    assertEquals(expected[i], actual[i], tolerance, mode + " " + f + " trial " + trial + " channel " + i);
                 }
             }
             if (skipping.spaceForTests() != null && skipping.spaceForTests().invisibleCount() > 0) {

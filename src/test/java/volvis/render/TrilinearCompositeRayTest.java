@@ -24,11 +24,22 @@ import volvis.volume.VolumeIO;
 
 /**
  * The fused composite loop against the general one ({@link CompositeRay} over {@link VoxelCursor}), ray by
- * ray on the same frame: every channel must be the very same double, with and without shading (every
- * model, stored and per-sample gradients), skipping, early termination, on real and synthetic volumes.
+ * ray on the same frame: every channel within {@link #TOLERANCE}, with and without shading (every model,
+ * stored and per-sample gradients), skipping, early termination, on real and synthetic volumes.
  */
 class TrilinearCompositeRayTest {
     private static final Path DATA = Path.of("..", "shared", "datasets", "real");
+
+    /**
+     * 1/400 of an output level. The fused loop interpolates values in fixed point (weights exact to 2^-23, so a
+     * value is off by at most its cell's corner range · 3·2^-23) where the general loop works in double; the
+     * largest difference seen here is 1.5e-6. A sample read from the wrong cell, or a weight or an interval
+     * off by one, moves a channel by far more.
+     */
+    private static final double TOLERANCE = 1e-5;
+
+    private double differenceSum;
+    private long channels;
 
     @Test
     void equalsTheGeneralLoopOnSyntheticVolumes() {
@@ -45,6 +56,8 @@ class TrilinearCompositeRayTest {
             compared += compareOn(v, random, 6, 36);
         }
         assertTrue(compared > 20000, "too few visible rays compared: " + compared);
+        // no drift either: on average the two loops agree far below the tolerance
+        assertTrue(differenceSum / channels < 1e-8, "mean difference " + differenceSum / channels);
         // both paths of the loop ran: bricks read per sample (dense) and per kept cell (mixed)
         assertTrue(denseBricks > 0 && mixedBricks > 0, "dense " + denseBricks + ", mixed " + mixedBricks);
     }
@@ -137,7 +150,7 @@ class TrilinearCompositeRayTest {
     }
 
     /** Traces every pixel with both loops; returns how many differ from the background. */
-    private static int compareRays(Frame frame, String what) {
+    private int compareRays(Frame frame, String what) {
         RayTracer general = new RayTracer(frame, new CompositeRay(frame));
         RayTracer fused = new RayTracer(frame, new TrilinearCompositeRay(frame));
         double[] expected = new double[3];
@@ -148,7 +161,9 @@ class TrilinearCompositeRayTest {
                 general.trace(px + 0.5, py + 0.5, expected);
                 fused.trace(px + 0.5, py + 0.5, actual);
                 for (int c = 0; c < 3; c++) {
-                    assertEquals(expected[c], actual[c], 0, what + " pixel " + px + "," + py + " channel " + c);
+                    assertEquals(expected[c], actual[c], TOLERANCE, what + " pixel " + px + "," + py + " channel " + c);
+                    differenceSum += Math.abs(expected[c] - actual[c]);
+                    channels++;
                 }
                 if (expected[0] != frame.backgroundR || expected[1] != frame.backgroundG || expected[2] != frame.backgroundB) {
                     visible++;
