@@ -63,16 +63,21 @@ final class RayTracer {
     }
 
     /**
-     * Traces a few short rays in all eight direction octants (the result is discarded) before the frame's own
-     * rays. Frames of one view all step the same way, so without this the JIT compiles the per-direction
+     * Traces a ray in each of the eight direction octants, through the centre from beyond the box to beyond
+     * it (the result is discarded), before the frame's own rays. Frames of one view all step the same way, so without this the JIT compiles the per-direction
      * branches of the clipping and brick walk as never taken, and the first drag past an axis-aligned view
      * (where a direction component changes sign) throws the compiled ray loop away: one frame of 50–200 ms
-     * in the middle of a drag. A handful of samples per frame keeps both branches in the profile.
+     * in the middle of a drag. A few thousand samples per frame keep both branches in the profile.
      */
     void primeEveryDirection(double[] rgb) {
         if (planar) {
             return;
         }
+        // through the centre from a little beyond the faces behind to a little beyond those ahead, so that the
+        // branches for a run starting outside the volume and for the last brick along an axis are in the profile
+        // too (each was a recompilation in the middle of a drag)
+        int n = (int) Math.ceil(Math.max(frame.volume.dimX(), Math.max(frame.volume.dimY(),
+                frame.volume.dimZ())) / (2 * 0.29)) + 2;
         double[] t = span;
         double cx = frame.volume.dimX() / 2.0;
         double cy = frame.volume.dimY() / 2.0;
@@ -82,7 +87,7 @@ final class RayTracer {
             double dy = (octant & 2) == 0 ? 0.41 : -0.41;
             double dz = (octant & 4) == 0 ? 0.29 : -0.29;
             Camera.intersectBox(cx, cy, cz, dx, dy, dz, 2 * cx, 2 * cy, 2 * cz, t);
-            function.trace(cx, cy, cz, dx, dy, dz, 4, rgb);
+            function.trace(cx - n * dx, cy - n * dy, cz - n * dz, dx, dy, dz, 2 * n + 1, rgb);
         }
     }
 
