@@ -21,9 +21,6 @@ public final class OnTheFlyGradients implements GradientField {
     private final double invSx;
     private final double invSy;
     private final double invSz;
-    private final double centralX;
-    private final double centralY;
-    private final double centralZ;
 
     public OnTheFlyGradients(Volume v) {
         this.bytes = v.rawBytes();
@@ -36,10 +33,6 @@ public final class OnTheFlyGradients implements GradientField {
         this.invSx = 1 / v.spacing(0);
         this.invSy = 1 / v.spacing(1);
         this.invSz = 1 / v.spacing(2);
-        // cellCorners' scales of a central difference, the very expressions of its general branch
-        this.centralX = invSx / 2;
-        this.centralY = invSy * strideY / (2 * strideY);
-        this.centralZ = invSz * strideZ / (2 * strideZ);
     }
 
     private int at(int i) {
@@ -111,59 +104,25 @@ public final class OnTheFlyGradients implements GradientField {
      */
     @Override
     public void cellCorners(int x0, int y0, int z0, double[] out) {
-        int x1;
-        int xa;
-        int xb;
-        double sx0;
-        double sx1;
+        int x1 = Math.min(x0 + 1, maxX);
+        int y1 = Math.min(y0 + 1, maxY);
+        int z1 = Math.min(z0 + 1, maxZ);
+        int xa = Math.max(x0 - 1, 0);
+        int xb = Math.min(x1 + 1, maxX);
+        double sx0 = invSx / (x1 - xa);
+        double sx1 = invSx / (xb - Math.max(x1 - 1, 0));
         int py0 = y0 * strideY;
-        int py1;
-        int ya;
-        int yb;
-        double sy0;
-        double sy1;
+        int py1 = y1 * strideY;
+        int ya = Math.max(y0 - 1, 0) * strideY;
+        int yb = Math.min(y1 + 1, maxY) * strideY;
+        double sy0 = invSy * strideY / (py1 - ya);
+        double sy1 = invSy * strideY / (yb - Math.max(y1 - 1, 0) * strideY);
         int pz0 = z0 * strideZ;
-        int pz1;
-        int za;
-        int zb;
-        double sz0;
-        double sz1;
-        if (x0 >= 1 && x0 + 2 <= maxX && y0 >= 1 && y0 + 2 <= maxY && z0 >= 1 && z0 + 2 <= maxZ) {
-            // inside, every difference is central: the general branch's scales, computed once
-            x1 = x0 + 1;
-            xa = x0 - 1;
-            xb = x0 + 2;
-            sx0 = centralX;
-            sx1 = centralX;
-            py1 = py0 + strideY;
-            ya = py0 - strideY;
-            yb = py1 + strideY;
-            sy0 = centralY;
-            sy1 = centralY;
-            pz1 = pz0 + strideZ;
-            za = pz0 - strideZ;
-            zb = pz1 + strideZ;
-            sz0 = centralZ;
-            sz1 = centralZ;
-        } else {
-            x1 = Math.min(x0 + 1, maxX);
-            int y1 = Math.min(y0 + 1, maxY);
-            int z1 = Math.min(z0 + 1, maxZ);
-            xa = Math.max(x0 - 1, 0);
-            xb = Math.min(x1 + 1, maxX);
-            sx0 = invSx / (x1 - xa);
-            sx1 = invSx / (xb - Math.max(x1 - 1, 0));
-            py1 = y1 * strideY;
-            ya = Math.max(y0 - 1, 0) * strideY;
-            yb = Math.min(y1 + 1, maxY) * strideY;
-            sy0 = invSy * strideY / (py1 - ya);
-            sy1 = invSy * strideY / (yb - Math.max(y1 - 1, 0) * strideY);
-            pz1 = z1 * strideZ;
-            za = Math.max(z0 - 1, 0) * strideZ;
-            zb = Math.min(z1 + 1, maxZ) * strideZ;
-            sz0 = invSz * strideZ / (pz1 - za);
-            sz1 = invSz * strideZ / (zb - Math.max(z1 - 1, 0) * strideZ);
-        }
+        int pz1 = z1 * strideZ;
+        int za = Math.max(z0 - 1, 0) * strideZ;
+        int zb = Math.min(z1 + 1, maxZ) * strideZ;
+        double sz0 = invSz * strideZ / (pz1 - za);
+        double sz1 = invSz * strideZ / (zb - Math.max(z1 - 1, 0) * strideZ);
         // the cell's own eight voxels, vYZ[x0, x1]
         int r00 = py0 + pz0;
         int r10 = py1 + pz0;
