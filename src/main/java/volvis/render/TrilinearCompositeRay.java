@@ -46,6 +46,8 @@ final class TrilinearCompositeRay implements RayFunction {
     private static final double POSITION_UNIT = 0x1p-40;
     /** Bits below the unit of an interpolation weight and of an interpolated value. */
     static final int FRACTION_BITS = 23;
+    /** Half a weight unit in position units: weights are rounded to nearest (unbiased), not truncated. */
+    private static final long HALF_WEIGHT = 1L << (POSITION_BITS - FRACTION_BITS - 1);
 
     private final byte[] bytes;
     private final short[] shorts;
@@ -226,9 +228,9 @@ final class TrilinearCompositeRay implements RayFunction {
                 int ix = Math.min((int) (x >> POSITION_BITS), lastX);
                 int iy = Math.min((int) (y >> POSITION_BITS), lastY);
                 int iz = Math.min((int) (z >> POSITION_BITS), lastZ);
-                long fx = (x - ((long) ix << POSITION_BITS)) >> (POSITION_BITS - FRACTION_BITS);
-                long fy = (y - ((long) iy << POSITION_BITS)) >> (POSITION_BITS - FRACTION_BITS);
-                long fz = (z - ((long) iz << POSITION_BITS)) >> (POSITION_BITS - FRACTION_BITS);
+                long fx = (x - ((long) ix << POSITION_BITS) + HALF_WEIGHT) >> (POSITION_BITS - FRACTION_BITS);
+                long fy = (y - ((long) iy << POSITION_BITS) + HALF_WEIGHT) >> (POSITION_BITS - FRACTION_BITS);
+                long fz = (z - ((long) iz << POSITION_BITS) + HALF_WEIGHT) >> (POSITION_BITS - FRACTION_BITS);
                 int a00;
                 int b00;
                 int a10;

@@ -47,6 +47,8 @@ class TrilinearCompositeRayTest {
         List<Volume> volumes = List.of(
                 RaycastRendererFixtures.bytes(23, 17, 11, (i, j, k) -> random.nextInt(3) == 0 ? random.nextInt(256) : 90),
                 RaycastRendererFixtures.shorts(19, 2, 14, (i, j, k) -> (i * 977 + j * 3001 + k * k * 211) % 4096),
+                // the full 16-bit range between neighbours: the fixed-point products' largest case
+                RaycastRendererFixtures.shorts(13, 12, 11, (i, j, k) -> ((i + j + k) & 1) == 0 ? 0 : 65535),
                 RaycastRendererFixtures.bytes(30, 30, 30, (i, j, k) -> {
                     double r = Math.sqrt((i - 14.5) * (i - 14.5) + (j - 15) * (j - 15) + (k - 13) * (k - 13));
                     return r < 11 ? 200 : (r < 13 ? 120 : 0);
@@ -56,7 +58,8 @@ class TrilinearCompositeRayTest {
             compared += compareOn(v, random, 6, 36);
         }
         assertTrue(compared > 20000, "too few visible rays compared: " + compared);
-        // no drift either: on average the two loops agree far below the tolerance
+        // no drift either: on average the two loops agree far below the tolerance (truncated weights, biased
+        // towards each cell's lower corner, failed this on the full-range 16-bit volume)
         assertTrue(differenceSum / channels < 1e-8, "mean difference " + differenceSum / channels);
         // both paths of the loop ran: bricks read per sample (dense) and per kept cell (mixed)
         assertTrue(denseBricks > 0 && mixedBricks > 0, "dense " + denseBricks + ", mixed " + mixedBricks);
