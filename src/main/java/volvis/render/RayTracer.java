@@ -63,21 +63,20 @@ final class RayTracer {
     }
 
     /**
-     * Traces a ray in each of the eight direction octants, through the centre from beyond the box to beyond
-     * it (the result is discarded), before the frame's own rays. Frames of one view all step the same way, so without this the JIT compiles the per-direction
-     * branches of the clipping and brick walk as never taken, and the first drag past an axis-aligned view
-     * (where a direction component changes sign) throws the compiled ray loop away: one frame of 50–200 ms
-     * in the middle of a drag. A few thousand samples per frame keep both branches in the profile.
+     * Traces a ray in each of the eight direction octants (the result is discarded) before the frame's own rays.
+     * Frames of one view all step the same way, so without this the JIT compiles the branches for the other
+     * direction signs, for a run that starts outside the volume and for the last brick along an axis as never
+     * taken, and the first drag frame that takes one throws the compiled ray loop away (a frame of 40–200 ms in
+     * the middle of a drag). Each priming ray runs through the centre from a little beyond the faces behind to
+     * a little beyond those ahead: a few thousand samples per frame.
      */
     void primeEveryDirection(double[] rgb) {
         if (planar) {
             return;
         }
-        // through the centre from a little beyond the faces behind to a little beyond those ahead, so that the
-        // branches for a run starting outside the volume and for the last brick along an axis are in the profile
-        // too (each was a recompilation in the middle of a drag)
+        double slowest = 0.29; // the smallest step component below: it sets how many samples cross the box
         int n = (int) Math.ceil(Math.max(frame.volume.dimX(), Math.max(frame.volume.dimY(),
-                frame.volume.dimZ())) / (2 * 0.29)) + 2;
+                frame.volume.dimZ())) / (2 * slowest)) + 2;
         double[] t = span;
         double cx = frame.volume.dimX() / 2.0;
         double cy = frame.volume.dimY() / 2.0;
@@ -85,7 +84,7 @@ final class RayTracer {
         for (int octant = 0; octant < 8; octant++) {
             double dx = (octant & 1) == 0 ? 0.37 : -0.37;
             double dy = (octant & 2) == 0 ? 0.41 : -0.41;
-            double dz = (octant & 4) == 0 ? 0.29 : -0.29;
+            double dz = (octant & 4) == 0 ? slowest : -slowest;
             Camera.intersectBox(cx, cy, cz, dx, dy, dz, 2 * cx, 2 * cy, 2 * cz, t);
             function.trace(cx - n * dx, cy - n * dy, cz - n * dz, dx, dy, dz, 2 * n + 1, rgb);
         }

@@ -106,6 +106,13 @@ final class TransferTable {
         boolean transparent(int min, int max) {
             return through[max - lowest] == before[min - lowest];
         }
+
+        /** Whether the table is transparent over the range of a trilinear cell's eight corner values. */
+        boolean transparentCell(int a, int b, int c, int d, int e, int f, int g, int h) {
+            int min = Math.min(Math.min(Math.min(a, b), Math.min(c, d)), Math.min(Math.min(e, f), Math.min(g, h)));
+            int max = Math.max(Math.max(Math.max(a, b), Math.max(c, d)), Math.max(Math.max(e, f), Math.max(g, h)));
+            return transparent(min, max);
+        }
     }
 
     /**

@@ -98,7 +98,7 @@ final class TrilinearCompositeRay implements RayFunction {
     private final double[] gradientCorners = new double[24];
     private final double[] shaded = new double[3];
 
-    // the current cell: lower corner, transparency, corner values and x differences (edge y z: 00, 10, 01, 11)
+    // the kept cell (shaded samples in mixed bricks, other layouts): lower corner and transparency
     private int cellX = -1;
     private int cellY = -1;
     private int cellZ = -1;
@@ -271,15 +271,9 @@ final class TrilinearCompositeRay implements RayFunction {
                         a11 = shorts[i11] & 0xFFFF;
                         b11 = shorts[i11 + 1] & 0xFFFF;
                     }
-                    if (!dense) {
-                        // many cells may be transparent: skip one whose corner range the table maps to 0
-                        int lo = Math.min(Math.min(Math.min(a00, b00), Math.min(a10, b10)),
-                                Math.min(Math.min(a01, b01), Math.min(a11, b11)));
-                        int hi = Math.max(Math.max(Math.max(a00, b00), Math.max(a10, b10)),
-                                Math.max(Math.max(a01, b01), Math.max(a11, b11)));
-                        if (ranges.transparent(lo, hi)) {
-                            continue;
-                        }
+                    // many cells may be transparent: skip one whose corner range the table maps to 0
+                    if (!dense && ranges.transparentCell(a00, b00, a10, b10, a01, b01, a11, b11)) {
+                        continue;
                     }
                 } else {
                     // keep the current cell, and skip it when it is transparent
@@ -323,8 +317,8 @@ final class TrilinearCompositeRay implements RayFunction {
                         continue;
                     }
                     // shaded here, not in a method of its own: the JIT would not inline one that large, and a
-                    // call per visible sample spills every register of the loop
-                    // the gradient's weights from the full position (a normal where |g| is small is sensitive)
+                    // call per visible sample spills every register of the loop. The gradient's weights come
+                    // from the full position (a normal where |g| is small is sensitive to them)
                     double sx = (x - ((long) ix << POSITION_BITS)) * POSITION_UNIT;
                     double sy = (y - ((long) iy << POSITION_BITS)) * POSITION_UNIT;
                     double sz = (z - ((long) iz << POSITION_BITS)) * POSITION_UNIT;
@@ -392,7 +386,9 @@ final class TrilinearCompositeRay implements RayFunction {
 
     /**
      * Reads the cell with lower corner (ix, iy, iz), and whether the table is transparent on it. Called on a
-     * cell change only; inlined into the loop it measured 7 % slower (CT + Phong), so it is left to stay a call.
+     * cell change only; inlined into the loop it measured 3–7 % slower (CT and MRI + Phong), so it is left a call
+     * (at this size the JIT does not inline it; written through {@link TransferTable.VoxelRanges#transparentCell},
+     * as the loop's own test is, it did).
      */
     private void load(int ix, int iy, int iz) {
         cellX = ix;

@@ -1,5 +1,7 @@
 package volvis.render;
 
+import volvis.volume.Volume;
+
 /**
  * One thread's view of the frame's {@link VoxelSampler}: for trilinear over 8- or 16-bit voxels it keeps
  * the eight corner values of the last cell it read, so that consecutive samples in the same cell (about
@@ -82,7 +84,7 @@ final class VoxelCursor {
      * tabulated table, whose range test is two lookups by voxel value over {@code volume}'s range). Returns
      * this cursor.
      */
-    VoxelCursor classifiedBy(TransferTable table, volvis.volume.Volume volume) {
+    VoxelCursor classifiedBy(TransferTable table, Volume volume) {
         this.classifier = cached && table != null && table.tabulated()
                 ? table.voxelRanges(volume.min(), volume.max()) : null;
         this.cellX = -1; // recompute the cached cell's flag

@@ -131,7 +131,10 @@ public final class GradientVolume implements GradientField {
         out[2] = trilinear(o + 2, x - ix, y - iy, z - iz);
     }
 
-    /** The length of the trilinearly interpolated gradient at (x, y, z) (SCENE.md's |g|). */
+    /**
+     * The length of the trilinearly interpolated gradient at (x, y, z) (SCENE.md's |g|). Allocates its scratch:
+     * for tests and tools; per-sample code calls {@link #interpolate} with an array of its own.
+     */
     public double interpolatedMagnitude(double x, double y, double z) {
         double[] g = new double[3];
         interpolate(x, y, z, g);
