@@ -53,23 +53,8 @@ class RayTracerPrimingTest {
     private static int compare(Frame frame, String what) {
         RayTracer primed = new RayTracer(frame);
         RayTracer plain = new RayTracer(frame);
-        double[] scratch = new double[3];
-        primed.primeEveryDirection(scratch);
-        double[] expected = new double[3];
-        double[] actual = new double[3];
-        int visible = 0;
-        for (int py = 0; py < frame.scene.height(); py++) {
-            for (int px = 0; px < frame.scene.width(); px++) {
-                plain.trace(px + 0.5, py + 0.5, expected);
-                primed.trace(px + 0.5, py + 0.5, actual);
-                for (int c = 0; c < 3; c++) {
-                    assertEquals(expected[c], actual[c], 0, what + " pixel " + px + "," + py + " channel " + c);
-                }
-                if (expected[0] != frame.backgroundR || expected[1] != frame.backgroundG || expected[2] != frame.backgroundB) {
-                    visible++;
-                }
-            }
-        }
-        return visible;
+        primed.primeEveryDirection(new double[3]);
+        return RaycastRendererFixtures.compareEveryPixel(frame, plain, primed,
+                (expected, actual, where) -> assertEquals(expected, actual, 0, what + where));
     }
 }

@@ -106,4 +106,32 @@ final class RaycastRendererFixtures {
         return new double[] {centre[0] + u[0] * a + v[0] * b, centre[1] + u[1] * a + v[1] * b,
                 centre[2] + u[2] * a + v[2] * b};
     }
+
+    /** Checks one channel of one pixel traced two ways; {@code where} names the pixel and channel. */
+    interface ChannelCheck {
+        void check(double expected, double actual, String where);
+    }
+
+    /**
+     * Traces every pixel of {@code frame} with both tracers and hands each channel pair to {@code check};
+     * returns how many pixels the expected tracer gives a colour other than the background.
+     */
+    static int compareEveryPixel(Frame frame, RayTracer expectedTracer, RayTracer actualTracer, ChannelCheck check) {
+        double[] expected = new double[3];
+        double[] actual = new double[3];
+        int visible = 0;
+        for (int py = 0; py < frame.scene.height(); py++) {
+            for (int px = 0; px < frame.scene.width(); px++) {
+                expectedTracer.trace(px + 0.5, py + 0.5, expected);
+                actualTracer.trace(px + 0.5, py + 0.5, actual);
+                for (int c = 0; c < 3; c++) {
+                    check.check(expected[c], actual[c], " pixel " + px + "," + py + " channel " + c);
+                }
+                if (expected[0] != frame.backgroundR || expected[1] != frame.backgroundG || expected[2] != frame.backgroundB) {
+                    visible++;
+                }
+            }
+        }
+        return visible;
+    }
 }

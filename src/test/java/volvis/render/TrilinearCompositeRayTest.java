@@ -156,23 +156,10 @@ class TrilinearCompositeRayTest {
     private int compareRays(Frame frame, String what) {
         RayTracer general = new RayTracer(frame, new CompositeRay(frame));
         RayTracer fused = new RayTracer(frame, new TrilinearCompositeRay(frame));
-        double[] expected = new double[3];
-        double[] actual = new double[3];
-        int visible = 0;
-        for (int py = 0; py < frame.scene.height(); py++) {
-            for (int px = 0; px < frame.scene.width(); px++) {
-                general.trace(px + 0.5, py + 0.5, expected);
-                fused.trace(px + 0.5, py + 0.5, actual);
-                for (int c = 0; c < 3; c++) {
-                    assertEquals(expected[c], actual[c], TOLERANCE, what + " pixel " + px + "," + py + " channel " + c);
-                    differenceSum += Math.abs(expected[c] - actual[c]);
-                    channels++;
-                }
-                if (expected[0] != frame.backgroundR || expected[1] != frame.backgroundG || expected[2] != frame.backgroundB) {
-                    visible++;
-                }
-            }
-        }
-        return visible;
+        return RaycastRendererFixtures.compareEveryPixel(frame, general, fused, (expected, actual, where) -> {
+            assertEquals(expected, actual, TOLERANCE, what + where);
+            differenceSum += Math.abs(expected - actual);
+            channels++;
+        });
     }
 }
