@@ -6,7 +6,7 @@ package volvis.render;
  * R·V = 2(N·L)² − 1, and the half vector H = L gives N·H = N·L. Colours are shaded in place and not
  * clamped (SCENE.md clamps only at output). Stateless and thread-safe.
  */
-sealed interface Shader permits Shader.None, Shader.Phong, Shader.Blinn, Shader.Schlick, Shader.Gooch {
+sealed interface Shader permits Shader.None, Shader.Lit, Shader.Gooch {
 
     /** Shades the unshaded colour {@code rgb[0..2]} in place for a facing normal with N·L = {@code nDotL}. */
     void shade(double[] rgb, double nDotL);
@@ -27,32 +27,110 @@ sealed interface Shader permits Shader.None, Shader.Phong, Shader.Blinn, Shader.
     }
 
     /**
-     * t^n for t in [0, 1]: by repeated squaring when n is a whole number up to 1024 (the usual shininess;
+     * t^n for t in [0, 1]: by repeated squaring when n is a whole number below 1024 (the usual shininess;
      * exact up to rounding, and about ten times faster than {@link Math#pow}), else Math.pow.
      */
     static double power(double t, double n) {
         int k = (int) n;
-        if (k != n || k < 0 || k > 1024) {
+        if (k != n || k < 0 || k > 1023) {
             return Math.pow(t, n);
         }
-        double result = 1;
+        return wholePower(t, k);
+    }
+
+    /**
+     * t^k for a whole k in [0, 1023] by repeated squaring, written out: the tests depend on k alone, which is
+     * the same for a whole frame, so they are always predicted (measured faster than the loop it replaces).
+     */
+    static double wholePower(double t, int k) {
+        double result = (k & 1) != 0 ? t : 1;
         double base = t;
-        while (k > 0) {
-            if ((k & 1) != 0) {
-                result *= base;
-            }
-            base *= base;
-            k >>= 1;
+        if (k < 2) {
+            return result;
+        }
+        base *= base;
+        if ((k & 2) != 0) {
+            result *= base;
+        }
+        if (k < 4) {
+            return result;
+        }
+        base *= base;
+        if ((k & 4) != 0) {
+            result *= base;
+        }
+        if (k < 8) {
+            return result;
+        }
+        base *= base;
+        if ((k & 8) != 0) {
+            result *= base;
+        }
+        if (k < 16) {
+            return result;
+        }
+        base *= base;
+        if ((k & 16) != 0) {
+            result *= base;
+        }
+        if (k < 32) {
+            return result;
+        }
+        base *= base;
+        if ((k & 32) != 0) {
+            result *= base;
+        }
+        if (k < 64) {
+            return result;
+        }
+        base *= base;
+        if ((k & 64) != 0) {
+            result *= base;
+        }
+        if (k < 128) {
+            return result;
+        }
+        base *= base;
+        if ((k & 128) != 0) {
+            result *= base;
+        }
+        if (k < 256) {
+            return result;
+        }
+        base *= base;
+        if ((k & 256) != 0) {
+            result *= base;
+        }
+        if (k < 512) {
+            return result;
+        }
+        base *= base;
+        if ((k & 512) != 0) {
+            result *= base;
         }
         return result;
     }
 
-    /** ka·c + kd·c·(N·L) + specular, the specular term white. */
-    private static void ambientDiffuseSpecular(double[] rgb, double ka, double kd, double nDotL, double specular) {
-        double diffuse = ka + kd * nDotL;
-        rgb[0] = rgb[0] * diffuse + specular;
-        rgb[1] = rgb[1] * diffuse + specular;
-        rgb[2] = rgb[2] * diffuse + specular;
+    /**
+     * The models that shade as c·(ka + kd·(N·L)) + a white specular term: Phong, Blinn and Schlick. The fused
+     * composite loop evaluates them through {@link #specular} with the colour in locals.
+     */
+    sealed interface Lit extends Shader permits Phong, Blinn, Schlick {
+        double ka();
+
+        double kd();
+
+        /** The white specular term for a facing normal with N·L = {@code nDotL}. */
+        double specular(double nDotL);
+
+        @Override
+        default void shade(double[] rgb, double nDotL) {
+            double diffuse = ka() + kd() * nDotL;
+            double specular = specular(nDotL);
+            rgb[0] = rgb[0] * diffuse + specular;
+            rgb[1] = rgb[1] * diffuse + specular;
+            rgb[2] = rgb[2] * diffuse + specular;
+        }
     }
 
     /** Unshaded: the colour stays as it is. */
@@ -68,31 +146,28 @@ sealed interface Shader permits Shader.None, Shader.Phong, Shader.Blinn, Shader.
     }
 
     /** ka·c + kd·c·(N·L) + ks·max(0, R·V)^n. */
-    record Phong(double ka, double kd, double ks, double shininess) implements Shader {
+    record Phong(double ka, double kd, double ks, double shininess) implements Lit {
         @Override
-        public void shade(double[] rgb, double nDotL) {
+        public double specular(double nDotL) {
             double rDotV = 2 * nDotL * nDotL - 1;
-            double specular = rDotV > 0 ? ks * power(rDotV, shininess) : 0;
-            ambientDiffuseSpecular(rgb, ka, kd, nDotL, specular);
+            return rDotV > 0 ? ks * power(rDotV, shininess) : 0;
         }
     }
 
     /** ka·c + kd·c·(N·L) + ks·max(0, N·H)^n with H = L. */
-    record Blinn(double ka, double kd, double ks, double shininess) implements Shader {
+    record Blinn(double ka, double kd, double ks, double shininess) implements Lit {
         @Override
-        public void shade(double[] rgb, double nDotL) {
-            double specular = nDotL > 0 ? ks * power(nDotL, shininess) : 0;
-            ambientDiffuseSpecular(rgb, ka, kd, nDotL, specular);
+        public double specular(double nDotL) {
+            return nDotL > 0 ? ks * power(nDotL, shininess) : 0;
         }
     }
 
     /** Phong with Schlick's t / (n − n·t + t) in place of t^n, t = max(0, R·V). */
-    record Schlick(double ka, double kd, double ks, double shininess) implements Shader {
+    record Schlick(double ka, double kd, double ks, double shininess) implements Lit {
         @Override
-        public void shade(double[] rgb, double nDotL) {
+        public double specular(double nDotL) {
             double t = Math.max(0, 2 * nDotL * nDotL - 1);
-            double specular = ks * t / (shininess - shininess * t + t);
-            ambientDiffuseSpecular(rgb, ka, kd, nDotL, specular);
+            return ks * t / (shininess - shininess * t + t);
         }
     }
 

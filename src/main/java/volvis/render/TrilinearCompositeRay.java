@@ -48,6 +48,8 @@ final class TrilinearCompositeRay implements RayFunction {
     static final int FRACTION_BITS = 23;
     /** Half a weight unit in position units: weights are rounded to nearest (unbiased), not truncated. */
     private static final long HALF_WEIGHT = 1L << (POSITION_BITS - FRACTION_BITS - 1);
+    /** {@link Frame#SHADING_EPSILON} squared, the test on |g|² in float. */
+    private static final float MIN_SQUARED_MAGNITUDE = (float) (Frame.SHADING_EPSILON * Frame.SHADING_EPSILON);
 
     private final byte[] bytes;
     private final short[] shorts;
@@ -89,12 +91,18 @@ final class TrilinearCompositeRay implements RayFunction {
 
     private final boolean shading;
     private final Shader shader;
+    /** The shader when it is one of the {@link Shader.Lit} models, else null. */
+    private final Shader.Lit lit;
     private final GradientField gradients;
     /** The stored gradients' interleaved components (dense bricks read them directly), or null. */
     private final float[] storedGradients;
     private final double wx;
     private final double wy;
     private final double wz;
+    /** The light (and view) direction in float, for normals from stored (float) gradients. */
+    private final float lightX;
+    private final float lightY;
+    private final float lightZ;
     private final double[] gradientCorners = new double[24];
     private final double[] shaded = new double[3];
 
@@ -169,11 +177,15 @@ final class TrilinearCompositeRay implements RayFunction {
         this.space = frame.emptySpace;
         this.shading = frame.shader.enabled();
         this.shader = frame.shader;
+        this.lit = frame.shader instanceof Shader.Lit l ? l : null;
         this.gradients = frame.gradients;
         this.storedGradients = frame.gradients instanceof GradientVolume v && linear ? v.rawComponents() : null;
         this.wx = frame.wx;
         this.wy = frame.wy;
         this.wz = frame.wz;
+        this.lightX = (float) frame.wx;
+        this.lightY = (float) frame.wy;
+        this.lightZ = (float) frame.wz;
     }
 
     @Override
@@ -322,22 +334,26 @@ final class TrilinearCompositeRay implements RayFunction {
                     double sx = (x - ((long) ix << POSITION_BITS)) * POSITION_UNIT;
                     double sy = (y - ((long) iy << POSITION_BITS)) * POSITION_UNIT;
                     double sz = (z - ((long) iz << POSITION_BITS)) * POSITION_UNIT;
-                    double gx;
-                    double gy;
-                    double gz;
+                    // N·L, or −1 where |g| ≤ SHADING_EPSILON (the sample stays unshaded)
+                    double nDotL = -1;
                     if (dense && storedGradients != null) {
-                        // stored gradients, read at every sample like the voxels of a dense brick
-                        // (in float, as they are stored: the weights' rounding to float moves a normal by ~1e-7)
+                        // stored gradients, read at every sample like the voxels of a dense brick, and the
+                        // normal in float, as they are stored (N·L to ~1e-7; in double it measured slower)
                         float[] sg = storedGradients;
                         int go = 3 * (ix + strideY * iy + strideZ * iz);
                         float tx = (float) sx;
                         float ty = (float) sy;
                         float tz = (float) sz;
-                        gx = storedComponent(sg, go, tx, ty, tz);
-                        gy = storedComponent(sg, go + 1, tx, ty, tz);
-                        gz = storedComponent(sg, go + 2, tx, ty, tz);
+                        float gx = storedComponent(sg, go, tx, ty, tz);
+                        float gy = storedComponent(sg, go + 1, tx, ty, tz);
+                        float gz = storedComponent(sg, go + 2, tx, ty, tz);
+                        float squared = gx * gx + gy * gy + gz * gz;
+                        if (squared > MIN_SQUARED_MAGNITUDE) {
+                            nDotL = Math.min(Math.abs(gx * lightX + gy * lightY + gz * lightZ) / (float) Math.sqrt(squared), 1f);
+                        }
                     } else {
-                        // per-sample gradients (and stored ones outside dense bricks) keep the cell
+                        // per-sample gradients (and stored ones outside dense bricks) keep the cell, in double
+                        // (in float the conversions measured slower)
                         double[] corners = gradientCorners;
                         if (((ix ^ gradientX) | (iy ^ gradientY) | (iz ^ gradientZ)) != 0) {
                             gradients.cellCorners(ix, iy, iz, corners);
@@ -345,21 +361,32 @@ final class TrilinearCompositeRay implements RayFunction {
                             gradientY = iy;
                             gradientZ = iz;
                         }
-                        gx = GradientField.interpolateCell(corners, 0, sx, sy, sz);
-                        gy = GradientField.interpolateCell(corners, 1, sx, sy, sz);
-                        gz = GradientField.interpolateCell(corners, 2, sx, sy, sz);
+                        double gx = GradientField.interpolateCell(corners, 0, sx, sy, sz);
+                        double gy = GradientField.interpolateCell(corners, 1, sx, sy, sz);
+                        double gz = GradientField.interpolateCell(corners, 2, sx, sy, sz);
+                        double magnitude = Math.sqrt(gx * gx + gy * gy + gz * gz);
+                        if (magnitude > Frame.SHADING_EPSILON) {
+                            nDotL = Math.min(Math.abs(gx * wx + gy * wy + gz * wz) / magnitude, 1);
+                        }
                     }
-                    double magnitude = Math.sqrt(gx * gx + gy * gy + gz * gz);
-                    if (magnitude > Frame.SHADING_EPSILON) {
-                        double[] c = shaded;
-                        c[0] = red;
-                        c[1] = green;
-                        c[2] = blue;
-                        double nDotL = Math.abs(gx * wx + gy * wy + gz * wz) / magnitude;
-                        shader.shade(c, Math.min(nDotL, 1));
-                        red = c[0];
-                        green = c[1];
-                        blue = c[2];
+                    if (nDotL >= 0) {
+                        if (lit != null) {
+                            // Shader.Lit.shade on locals (the same arithmetic, no array in between)
+                            double diffuse = lit.ka() + lit.kd() * nDotL;
+                            double specular = lit.specular(nDotL);
+                            red = red * diffuse + specular;
+                            green = green * diffuse + specular;
+                            blue = blue * diffuse + specular;
+                        } else {
+                            double[] c = shaded;
+                            c[0] = red;
+                            c[1] = green;
+                            c[2] = blue;
+                            shader.shade(c, nDotL);
+                            red = c[0];
+                            green = c[1];
+                            blue = c[2];
+                        }
                     }
                 }
                 // unshaded, α' = 0 adds exactly nothing (weight 0, colours finite): no branch on it
@@ -418,13 +445,13 @@ final class TrilinearCompositeRay implements RayFunction {
         int sx = 3;
         int sy = 3 * strideY;
         int sz = 3 * strideZ;
-        float c00 = g[o] + fx * (g[o + sx] - g[o]);
-        float c10 = g[o + sy] + fx * (g[o + sx + sy] - g[o + sy]);
-        float c01 = g[o + sz] + fx * (g[o + sx + sz] - g[o + sz]);
-        float c11 = g[o + sy + sz] + fx * (g[o + sx + sy + sz] - g[o + sy + sz]);
-        float c0 = c00 + fy * (c10 - c00);
-        float c1 = c01 + fy * (c11 - c01);
-        return c0 + fz * (c1 - c0);
+        float c00 = Math.fma(fx, g[o + sx] - g[o], g[o]);
+        float c10 = Math.fma(fx, g[o + sx + sy] - g[o + sy], g[o + sy]);
+        float c01 = Math.fma(fx, g[o + sx + sz] - g[o + sz], g[o + sz]);
+        float c11 = Math.fma(fx, g[o + sx + sy + sz] - g[o + sy + sz], g[o + sy + sz]);
+        float c0 = Math.fma(fy, c10 - c00, c00);
+        float c1 = Math.fma(fy, c11 - c01, c01);
+        return Math.fma(fz, c1 - c0, c0);
     }
 
     /** The unsigned voxel at a layout index (the test is on a final field: perfectly predicted). */

@@ -89,4 +89,20 @@ class ShadingTest {
         new Shader.Phong(0.1, 0.7, 0.2, 10).shade(c, 1);
         assertEquals(0.1 * 0.5 + 0.7 * 0.5 + 0.2, c[0], 1e-12);
     }
+
+    @Test
+    void powerAgreesWithMathPowForEveryWholeAndSomeFractionalExponents() {
+        double[] bases = {0, 1e-3, 0.1, 0.5, 0.7071, 0.9, 0.999, 1};
+        for (int k = 0; k <= 1100; k++) { // 1024 and above take Math.pow
+            for (double t : bases) {
+                double expected = Math.pow(t, k);
+                assertEquals(expected, Shader.power(t, k), 1e-13 * expected + Double.MIN_VALUE, "t=" + t + " k=" + k);
+            }
+        }
+        for (double n : new double[] {0.5, 2.25, 7.5, 99.9}) {
+            for (double t : bases) {
+                assertEquals(Math.pow(t, n), Shader.power(t, n), 0, "t=" + t + " n=" + n);
+            }
+        }
+    }
 }
