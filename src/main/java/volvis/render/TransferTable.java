@@ -119,17 +119,21 @@ final class TransferTable {
      * The table as {@link #lookup} reads it, for loops that inline it: per interval i, at 8·i, the
      * r, g, b, α' of node i each followed by its difference to node i + 1, that difference taken in
      * float as lookup takes it, so that {@code n[8i + 2c] + f · n[8i + 2c + 1]} is lookup's very value.
-     * Built on first use (tabulated tables only).
+     * One more interval, i = intervals, holds the last node with difference 0: a loop may look the top value
+     * up there, at f = 0, without clamping the interval. Built on first use (tabulated tables only).
      */
     double[] interpolationNodes() {
         double[] n = interpolationNodes;
         if (n == null) {
-            n = new double[8 * intervals];
+            n = new double[8 * (intervals + 1)];
             for (int i = 0; i < intervals; i++) {
                 for (int c = 0; c < 4; c++) {
                     n[8 * i + 2 * c] = table[4 * i + c];
                     n[8 * i + 2 * c + 1] = table[4 * i + 4 + c] - table[4 * i + c];
                 }
+            }
+            for (int c = 0; c < 4; c++) {
+                n[8 * intervals + 2 * c] = table[4 * intervals + c];
             }
             interpolationNodes = n;
         }

@@ -63,14 +63,11 @@ final class TrilinearCompositeRay implements RayFunction {
     private final int maxX;
     private final int maxY;
     private final int maxZ;
-    private final int lastX;
-    private final int lastY;
-    private final int lastZ;
     /** 1, or 0 along an axis of one voxel: a cell's upper corner is the lower one plus this. */
     private final int nextX;
     private final int nextY;
     private final int nextZ;
-    /** The largest position along each axis, in fixed point. */
+    /** The largest position along each axis, in fixed point: one unit inside the far face (0 on a 1-voxel axis). */
     private final long limitX;
     private final long limitY;
     private final long limitZ;
@@ -80,7 +77,6 @@ final class TrilinearCompositeRay implements RayFunction {
     private final long tableOrigin;
     private final int tableShift;
     private final double tableFraction;
-    private final int lastInterval;
     private final TransferTable.VoxelRanges ranges;
 
     private final double bgR;
@@ -154,21 +150,17 @@ final class TrilinearCompositeRay implements RayFunction {
         this.maxX = frame.volume.dimX() - 1;
         this.maxY = frame.volume.dimY() - 1;
         this.maxZ = frame.volume.dimZ() - 1;
-        this.lastX = Math.max(maxX - 1, 0);
-        this.lastY = Math.max(maxY - 1, 0);
-        this.lastZ = Math.max(maxZ - 1, 0);
         this.nextX = Math.min(maxX, 1);
         this.nextY = Math.min(maxY, 1);
         this.nextZ = Math.min(maxZ, 1);
-        this.limitX = (long) maxX << POSITION_BITS;
-        this.limitY = (long) maxY << POSITION_BITS;
-        this.limitZ = (long) maxZ << POSITION_BITS;
+        this.limitX = Math.max(((long) maxX << POSITION_BITS) - 1, 0);
+        this.limitY = Math.max(((long) maxY << POSITION_BITS) - 1, 0);
+        this.limitZ = Math.max(((long) maxZ << POSITION_BITS) - 1, 0);
         TransferTable table = frame.transferTable;
         this.nodes = table.interpolationNodes();
         this.tableShift = tableShift(table);
         this.tableOrigin = (long) table.origin() << FRACTION_BITS;
         this.tableFraction = Math.scalb(1.0, -tableShift);
-        this.lastInterval = table.intervals() - 1;
         this.ranges = table.voxelRanges(frame.volume.min(), frame.volume.max());
         this.bgR = frame.backgroundR;
         this.bgG = frame.backgroundG;
@@ -236,10 +228,11 @@ final class TrilinearCompositeRay implements RayFunction {
                     y = Math.max(0, Math.min(y, limitY));
                     z = Math.max(0, Math.min(z, limitZ));
                 }
-                // on the far face: fraction 1 of the last cell, as the samplers do
-                int ix = Math.min((int) (x >> POSITION_BITS), lastX);
-                int iy = Math.min((int) (y >> POSITION_BITS), lastY);
-                int iz = Math.min((int) (z >> POSITION_BITS), lastZ);
+                // the limits lie 2^-40 inside the far faces, so the cell is at most the last one and a sample
+                // on a far face has the last cell's fraction 1 (its weight rounds to exactly 1), as the samplers do
+                int ix = (int) (x >> POSITION_BITS);
+                int iy = (int) (y >> POSITION_BITS);
+                int iz = (int) (z >> POSITION_BITS);
                 long fx = (x - ((long) ix << POSITION_BITS) + HALF_WEIGHT) >> (POSITION_BITS - FRACTION_BITS);
                 long fy = (y - ((long) iy << POSITION_BITS) + HALF_WEIGHT) >> (POSITION_BITS - FRACTION_BITS);
                 long fz = (z - ((long) iz << POSITION_BITS) + HALF_WEIGHT) >> (POSITION_BITS - FRACTION_BITS);
@@ -314,9 +307,10 @@ final class TrilinearCompositeRay implements RayFunction {
                 long c1 = c01 + (((c11 - c01) * fy) >> FRACTION_BITS);
                 long value = c0 + (((c1 - c0) * fz) >> FRACTION_BITS);
 
-                // the table's nodes are a power-of-two apart: the interval is a shift of the value
-                long u = Math.max(value - tableOrigin, 0);
-                int i = Math.min((int) (u >> tableShift), lastInterval);
+                // the table's nodes are a power-of-two apart: the interval is a shift of the value, which lies
+                // in the volume's [min, max], inside the table (its extra last interval takes the value max)
+                long u = value - tableOrigin;
+                int i = (int) (u >> tableShift);
                 double f = (u - ((long) i << tableShift)) * tableFraction;
                 int o = 8 * i;
                 double[] n = nodes;
