@@ -121,6 +121,28 @@ final class Args {
         return n;
     }
 
+    /** The number value of {@code option}, {@code fallback} when absent; it must lie in (lo, hi]. */
+    double doubleValue(String option, double fallback, double lo, double hi) {
+        String v = values.get(option);
+        if (v == null) {
+            return fallback;
+        }
+        double x;
+        try {
+            x = Double.parseDouble(v.trim());
+        } catch (NumberFormatException e) {
+            throw new UsageException(option + " must be a number, got '" + v + "'", usage);
+        }
+        if (!(x > lo && x <= hi)) {
+            throw new UsageException(option + " must lie in (" + fmt(lo) + ", " + fmt(hi) + "], got " + v.trim(), usage);
+        }
+        return x;
+    }
+
+    private static String fmt(double x) {
+        return x == Math.rint(x) ? Long.toString((long) x) : Double.toString(x);
+    }
+
     /** Three positive integers written {@code X,Y,Z} (or {@code XxYxZ}). */
     int[] dimsValue(String option) {
         String v = required(option);

@@ -19,12 +19,13 @@ import volvis.volume.Volume;
 import volvis.volume.VolumeIO;
 
 /**
- * {@code volvis render SCENE.json -o OUT.png [--threads T] [--repeat N]}: renders a scene file (SCENE.md)
- * at full quality. With {@code --repeat N} it renders once to warm up, then N timed frames, and prints
- * one summary line; {@code -o} is then optional.
+ * {@code volvis render SCENE.json -o OUT.png [--threads T] [--repeat N] [--early-termination A]}: renders a
+ * scene file (SCENE.md) at full quality. With {@code --repeat N} it renders once to warm up, then N timed
+ * frames, and prints one summary line; {@code -o} is then optional. {@code --early-termination} moves the
+ * accumulated opacity at which composite rays stop (for comparisons with renderers that stop earlier).
  */
 final class RenderCommand implements Command {
-    static final String USAGE = "render SCENE.json -o OUT.png [--threads T] [--repeat N]";
+    static final String USAGE = "render SCENE.json -o OUT.png [--threads T] [--repeat N] [--early-termination A]";
 
     @Override
     public String name() {
@@ -38,11 +39,12 @@ final class RenderCommand implements Command {
 
     @Override
     public int run(List<String> tokens, PrintStream out, PrintStream err) throws IOException {
-        Args args = Args.parse(tokens, Set.of("--output", "--threads", "--repeat"), Set.of(),
+        Args args = Args.parse(tokens, Set.of("--output", "--threads", "--repeat", "--early-termination"), Set.of(),
                 Map.of("-o", "--output"), USAGE);
         Path sceneFile = Path.of(args.onlyPositional("SCENE.json"));
         int threads = args.intValue("--threads", Runtime.getRuntime().availableProcessors(), 1);
         int repeat = args.intValue("--repeat", 0, 1);
+        double earlyTermination = args.doubleValue("--early-termination", RenderOptions.DEFAULT_EARLY_TERMINATION, 0, 1);
         Path output = args.value("--output") == null ? null : Path.of(args.value("--output"));
         if (output == null && repeat == 0) {
             throw args.problem("missing -o OUT.png");
@@ -54,7 +56,12 @@ final class RenderCommand implements Command {
         Scene scene = SceneIO.read(Command.requireFile(sceneFile, "the scene file"));
         Volume volume = VolumeIO.read(Command.requireFile(scene.volume(), "the volume named by " + sceneFile));
         RaycastRenderer renderer = new RaycastRenderer(volume);
-        RenderOptions options = RenderOptions.full().withThreads(threads);
+        RenderOptions options = RenderOptions.full().withThreads(threads).withEarlyTermination(earlyTermination);
+        if (earlyTermination < RenderOptions.DEFAULT_EARLY_TERMINATION) {
+            err.println(String.format(Locale.ROOT, "volvis render: rays stop at opacity %s, before SCENE.md's 1 - 1/512: "
+                    + "pixels may differ from the scene's image by up to %.4f", args.value("--early-termination").trim(),
+                    1 - earlyTermination));
+        }
 
         int[] frame = renderer.render(scene, options);
         if (repeat > 0) {

@@ -75,6 +75,17 @@ class RenderCommandTest {
                 "output folder does not exist");
     }
 
+    @Test
+    void anEarlyTerminationOutsideZeroToOneOrNotANumberIsBadInput() throws Exception {
+        Path file = scene("{}");
+        String png = dir.resolve("a.png").toString();
+        assertBadInput(CliResult.run("render", file.toString(), "-o", png, "--early-termination", "0"), "(0, 1]", "got 0");
+        assertBadInput(CliResult.run("render", file.toString(), "-o", png, "--early-termination", "1.5"), "(0, 1]");
+        assertBadInput(CliResult.run("render", file.toString(), "-o", png, "--early-termination", "NaN"), "(0, 1]");
+        assertBadInput(CliResult.run("render", file.toString(), "-o", png, "--early-termination", "most"),
+                "must be a number", "most");
+    }
+
     /** Bad scene content: these wait on the strict scene reader. */
     @Nested
     @Tag("needs-scene-io")
@@ -158,6 +169,37 @@ class RenderCommandTest {
                     assertEquals(frame[x + 40 * y] & 0xFFFFFF, image.getRGB(x, y) & 0xFFFFFF, "pixel " + x + "," + y);
                 }
             }
+        }
+
+        @Test
+        void earlyTerminationMovesWhereCompositeRaysStopAndSaysSo() throws Exception {
+            Path sceneFile = scene("{\"volume\": \"ramp.fld\", \"image\": [40, 30], \"mode\": \"composite\","
+                    + " \"interpolation\": \"trilinear\", \"step\": 0.5, \"background\": [1, 1, 1],"
+                    + " \"transferFunction\": [{\"value\": 0, \"color\": [1, 0, 0], \"opacity\": 0.3},"
+                    + " {\"value\": 200, \"color\": [0, 0, 1], \"opacity\": 0.3}]}");
+            Path early = dir.resolve("early.png");
+            CliResult r = CliResult.run("render", sceneFile.toString(), "-o", early.toString(), "--early-termination", "0.5");
+            assertEquals(Main.OK, r.status(), r.toString());
+            assertTrue(r.err().contains("before SCENE.md's 1 - 1/512") && r.err().contains("0.5000"), r.toString());
+
+            Scene scene = SceneIO.read(sceneFile);
+            RaycastRenderer renderer = new RaycastRenderer(VolumeIO.read(scene.volume()));
+            int[] stopped = renderer.render(scene, RenderOptions.full().withThreads(1).withEarlyTermination(0.5));
+            int[] full = renderer.render(scene, RenderOptions.full().withThreads(1));
+            BufferedImage image = ImageIO.read(early.toFile());
+            int differing = 0;
+            for (int y = 0; y < 30; y++) {
+                for (int x = 0; x < 40; x++) {
+                    assertEquals(stopped[x + 40 * y] & 0xFFFFFF, image.getRGB(x, y) & 0xFFFFFF, "pixel " + x + "," + y);
+                    differing += (stopped[x + 40 * y] & 0xFFFFFF) != (full[x + 40 * y] & 0xFFFFFF) ? 1 : 0;
+                }
+            }
+            assertTrue(differing > 100, "stopping at half opacity lets less of the far side through: " + differing);
+
+            CliResult quiet = CliResult.run("render", sceneFile.toString(), "-o", dir.resolve("d.png").toString(),
+                    "--early-termination", "1");
+            assertEquals(Main.OK, quiet.status(), quiet.toString());
+            assertEquals("", quiet.err(), "no note when rays stop later than SCENE.md allows");
         }
 
         @Test
