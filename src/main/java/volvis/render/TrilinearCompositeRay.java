@@ -27,9 +27,10 @@ import volvis.volume.GradientVolume;
  *       rarely skip anything and is left out: a transparent sample there is composited with weight 0, which
  *       adds exactly nothing;</li>
  *   <li>with shading, stored gradients are interpolated in float (as they are stored) in dense bricks, and
- *       elsewhere a cell's eight corner gradients are fetched once ({@link GradientField#cellCorners}) and
- *       only when a visible sample needs them; the shading is inline (as a method the JIT would not inline it,
- *       and a call per sample spills the loop's registers);</li>
+ *       the normal is taken in float there too; elsewhere a cell's eight corner gradients are fetched once
+ *       ({@link GradientField#cellCorners}) and only when a visible sample needs them; the shading is inline
+ *       (as a method the JIT would not inline it, and a call per sample spills the loop's registers), and the
+ *       {@link Shader.Lit} models are evaluated on locals, not through an array;</li>
  *   <li>compositing keeps the transmittance T = 1 − A, T ← T·(1 − α'), one multiplication on the chain from
  *       one sample to the next instead of three operations;</li>
  *   <li>clamping is decided per brick run, and the table lookup and compositing work on locals.</li>
