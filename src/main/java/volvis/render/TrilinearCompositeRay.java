@@ -344,7 +344,8 @@ final class TrilinearCompositeRay implements RayFunction {
                         float gz = storedComponent(sg, go + 2, tx, ty, tz);
                         float squared = gx * gx + gy * gy + gz * gz;
                         if (squared > MIN_SQUARED_MAGNITUDE) {
-                            nDotL = Math.min(Math.abs(gx * lightX + gy * lightY + gz * lightZ) / (float) Math.sqrt(squared), 1f);
+                            float dot = gx * lightX + gy * lightY + gz * lightZ;
+                            nDotL = Math.min(Math.abs(dot) / (float) Math.sqrt(squared), 1f);
                         }
                     } else {
                         // per-sample gradients (and stored ones outside dense bricks) keep the cell, in double
