@@ -53,6 +53,31 @@ class CompositeTransferTableTest {
     }
 
     @Test
+    void interpolationNodesHoldEveryNodeTheTopOneInAnExtraFlatInterval() {
+        TransferFunction peaks = tf(point(10, 0, 0, 0, 0), point(60, 1, 0.2, 0, 0.9), point(61, 0, 1, 0, 0.1),
+                point(200, 0, 0, 1, 0.6), point(250, 1, 1, 1, 0.3));
+        for (double hi : new double[] {250, 255, 1000.5}) {
+            TransferTable t = TransferTable.build(peaks, 3, hi, 1.5);
+            assertTrue(t.tabulated());
+            double[] n = t.interpolationNodes();
+            int intervals = t.intervals();
+            assertEquals(8 * (intervals + 1), n.length);
+            double spacing = 1 / t.invDelta();
+            double[] want = new double[4];
+            for (int i = 0; i <= intervals; i++) {
+                // at f = 0 a loop reads the node itself, also in the extra last interval (the top node)
+                t.lookup(t.origin() + i * spacing, want);
+                for (int c = 0; c < 4; c++) {
+                    assertEquals(want[c], n[8 * i + 2 * c], 1e-6, "node " + i + " of " + intervals + ", channel " + c);
+                }
+            }
+            for (int c = 0; c < 4; c++) {
+                assertEquals(0, n[8 * intervals + 2 * c + 1], "the extra interval is flat");
+            }
+        }
+    }
+
+    @Test
     void smoothFunctionsAreTabulatedAndCliffsFallBackToExactEvaluation() {
         TransferFunction gentle = tf(point(0, 0, 0, 0, 0), point(255, 1, 1, 1, 0.5));
         assertTrue(TransferTable.build(gentle, 0, 255, 1).tabulated());
