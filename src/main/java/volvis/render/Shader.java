@@ -113,7 +113,7 @@ sealed interface Shader permits Shader.None, Shader.Lit, Shader.Gooch {
 
     /**
      * The models that shade as c·(ka + kd·(N·L)) + a white specular term: Phong, Blinn and Schlick. The fused
-     * composite loop evaluates them through {@link #specular} with the colour in locals.
+     * composite loop evaluates them through {@link #diffuse} and {@link #specular} with the colour in locals.
      */
     sealed interface Lit extends Shader permits Phong, Blinn, Schlick {
         double ka();
@@ -123,9 +123,14 @@ sealed interface Shader permits Shader.None, Shader.Lit, Shader.Gooch {
         /** The white specular term for a facing normal with N·L = {@code nDotL}. */
         double specular(double nDotL);
 
+        /** The factor of the unshaded colour, ka + kd·(N·L). */
+        default double diffuse(double nDotL) {
+            return ka() + kd() * nDotL;
+        }
+
         @Override
         default void shade(double[] rgb, double nDotL) {
-            double diffuse = ka() + kd() * nDotL;
+            double diffuse = diffuse(nDotL);
             double specular = specular(nDotL);
             rgb[0] = rgb[0] * diffuse + specular;
             rgb[1] = rgb[1] * diffuse + specular;

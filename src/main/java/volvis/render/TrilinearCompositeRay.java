@@ -367,8 +367,8 @@ final class TrilinearCompositeRay implements RayFunction {
                     }
                     if (nDotL >= 0) {
                         if (lit != null) {
-                            // Shader.Lit.shade on locals (the same arithmetic, no array in between)
-                            double diffuse = lit.ka() + lit.kd() * nDotL;
+                            // Shader.Lit.shade on locals (no array in between)
+                            double diffuse = lit.diffuse(nDotL);
                             double specular = lit.specular(nDotL);
                             red = red * diffuse + specular;
                             green = green * diffuse + specular;
