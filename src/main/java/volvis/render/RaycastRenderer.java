@@ -31,7 +31,10 @@ import volvis.volume.Volume;
  * Safe to call from several threads at once.
  */
 public final class RaycastRenderer {
-    /** Tile side in rays: small enough to balance two to sixteen threads, large enough to amortise the bookkeeping. */
+    /**
+     * Tile side in pixels (in rays for a full frame): small enough to balance two to sixteen threads, large enough
+     * to amortise the bookkeeping.
+     */
     static final int TILE = 32;
 
     private final Volume volume;
@@ -113,7 +116,8 @@ public final class RaycastRenderer {
         GradientCache gradients = Frame.needsGradients(scene) ? gradients(spaced, scene.mode() == Mode.LEVOY
                 || scene.mode() == Mode.KNISS) : null;
         double largest = gradients == null ? 0 : gradients.largest;
-        return new Frame(scene, options, spaced, table, gradients == null ? null : gradients.source, largest,
+        GradientField field = gradients == null ? null : gradients.fieldFor(options);
+        return new Frame(scene, options, spaced, table, field, largest,
                 skipping ? emptySpace(scene, spaced, table, largest) : null,
                 VoxelSampler.usesBricks(scene.interpolation()) && scene.mode() != Mode.SLICER ? bricked() : null);
     }
@@ -185,6 +189,7 @@ public final class RaycastRenderer {
     /**
      * Stored gradients (12 bytes a voxel) while they fit a quarter of the heap or exist already, else computed
      * per sample from the voxels; with G (the largest |g|) where {@code needLargest}. Cached per spaced volume.
+     * Frames of large interactive blocks read the per-sample ones either way ({@link GradientCache#fieldFor}).
      */
     private GradientCache gradients(Volume spaced, boolean needLargest) {
         GradientCache c = gradientCache;
@@ -193,16 +198,16 @@ public final class RaycastRenderer {
         }
         GradientField source;
         double largest = Double.NaN;
+        OnTheFlyGradients perSample = c != null && c.volume == spaced ? c.perSample : new OnTheFlyGradients(spaced);
         if (storesGradients(spaced)) {
             GradientVolume g = spaced.gradients();
             source = g;
             largest = g.maxMagnitude();
         } else {
-            OnTheFlyGradients g = c != null && c.volume == spaced ? (OnTheFlyGradients) c.source : new OnTheFlyGradients(spaced);
-            source = g;
-            largest = needLargest ? g.maxMagnitude() : Double.NaN;
+            source = perSample;
+            largest = needLargest ? perSample.maxMagnitude() : Double.NaN;
         }
-        c = new GradientCache(spaced, source, largest);
+        c = new GradientCache(spaced, source, perSample, largest);
         gradientCache = c;
         return c;
     }
@@ -273,7 +278,22 @@ public final class RaycastRenderer {
         return space;
     }
 
-    private record GradientCache(Volume volume, GradientField source, double largest) {
+    /**
+     * Interactive frames from this block size on read per-sample gradients even where stored ones exist. Their
+     * rays lie 2–4 voxels apart, so neighbouring rays share few cache lines of the 12-byte-a-voxel store while
+     * the voxels they difference are a quarter to a sixth of its size: measured (docs/performance.md, round 7)
+     * at 0.60–1.0 of the stored gradients' time for blocks of 3 and 4 on the 256³ phantom, the MRI and the CT
+     * with Phong, and mixed for blocks of 2 (0.83–1.23). Full frames keep the stored ones (there 1.27–1.75×
+     * faster). Both are the same field (SCENE.md's gradients), the stored one rounded to float.
+     */
+    static final int PER_SAMPLE_GRADIENTS_FROM_BLOCK = 3;
+
+    /** The gradients of one spaced volume: {@code source} (stored or per-sample), and per-sample ones beside it. */
+    private record GradientCache(Volume volume, GradientField source, OnTheFlyGradients perSample, double largest) {
+        GradientField fieldFor(RenderOptions options) {
+            boolean forced = !System.getProperty("volvis.gradients", "").isEmpty();
+            return options.blockSize() >= PER_SAMPLE_GRADIENTS_FROM_BLOCK && !forced ? perSample : source;
+        }
     }
 
     /** Empty space built for a volume, filter and classification key (null: the bounds alone). */
@@ -365,6 +385,7 @@ public final class RaycastRenderer {
         final AtomicBoolean abort = new AtomicBoolean();
         final AtomicBoolean cancelled = new AtomicBoolean();
         final int tilesAcross;
+        final int tile;
 
         FrameJob(Frame frame, int columns, int rows, int block, BooleanSupplier cancelled, int[] pixels, double[] coarse) {
             this.frame = frame;
@@ -374,11 +395,15 @@ public final class RaycastRenderer {
             this.cancelledBySupplier = cancelled;
             this.pixels = pixels;
             this.coarse = coarse;
-            this.tilesAcross = ceilDiv(columns, TILE);
+            // TILE pixels whatever the block, so that a block frame has as many tiles to balance as a full one
+            // (32 rays of 6×6 blocks made 9 tiles at 512², one worker idle while the other took the centre:
+            // 24.6 against 13.5 ms with tiles of 8 rays, docs/performance.md round 7)
+            this.tile = ceilDiv(TILE, block);
+            this.tilesAcross = ceilDiv(columns, tile);
         }
 
         int tileCount() {
-            return tilesAcross * ceilDiv(rows, TILE);
+            return tilesAcross * ceilDiv(rows, tile);
         }
 
         private boolean shouldStop() {
@@ -399,11 +424,11 @@ public final class RaycastRenderer {
             double[] rgb = new double[3];
             tracer.primeEveryDirection(rgb);
             int tiles = tileCount();
-            for (int tile = nextTile.getAndIncrement(); tile < tiles; tile = nextTile.getAndIncrement()) {
-                int i0 = (tile % tilesAcross) * TILE;
-                int j0 = (tile / tilesAcross) * TILE;
-                int i1 = Math.min(i0 + TILE, columns);
-                int j1 = Math.min(j0 + TILE, rows);
+            for (int t = nextTile.getAndIncrement(); t < tiles; t = nextTile.getAndIncrement()) {
+                int i0 = (t % tilesAcross) * tile;
+                int j0 = (t / tilesAcross) * tile;
+                int i1 = Math.min(i0 + tile, columns);
+                int j1 = Math.min(j0 + tile, rows);
                 for (int j = j0; j < j1; j++) {
                     if (shouldStop()) {
                         return;

@@ -15,6 +15,8 @@ import static volvis.render.RaycastRendererFixtures.tf;
 import java.util.concurrent.CancellationException;
 import java.util.concurrent.atomic.AtomicInteger;
 import org.junit.jupiter.api.Test;
+import volvis.volume.GradientVolume;
+import volvis.volume.OnTheFlyGradients;
 import volvis.volume.Volume;
 
 class RaycastRendererTest {
@@ -91,6 +93,28 @@ class RaycastRendererTest {
         r.render(s.toBuilder().view(new View(80, 10, 0, 1, 0, 0)).build(), exact());
         assertSame(spaced, r.volumeFor(s), "same spacing: same volume, gradients not recomputed");
         assertSame(v, r.volumeFor(s.toBuilder().spacing(null).build()));
+    }
+
+    @Test
+    void largeInteractiveBlocksReadPerSampleGradientsOfTheSameField() {
+        RaycastRenderer r = new RaycastRenderer(WAVES);
+        Scene s = compositeScene(40, 30);
+        RenderOptions large = exact().withBlocks(RaycastRenderer.PER_SAMPLE_GRADIENTS_FROM_BLOCK, false);
+        if (System.getProperty("volvis.gradients", "").isEmpty()) {
+            assertTrue(r.frame(s, exact()).gradients instanceof GradientVolume, "full frames: the stored gradients");
+            assertTrue(r.frame(s, exact().withBlocks(2, false)).gradients instanceof GradientVolume);
+            assertTrue(r.frame(s, large).gradients instanceof OnTheFlyGradients, "large blocks: per sample");
+        }
+        // one ray per pixel either way (renderColors), so the gradients are the only difference: float rounding
+        double[] stored = r.renderColors(s, exact());
+        double[] perSample = r.renderColors(s, large);
+        double largest = 0;
+        for (int i = 0; i < stored.length; i++) {
+            largest = Math.max(largest, Math.abs(stored[i] - perSample[i]));
+        }
+        assertTrue(largest < 1e-5, "largest difference " + largest);
+        assertTrue(largest > 0, "float and double gradients differ in rounding: both fields were read");
+        assertTrue(r.frame(s, large).largestGradient == r.frame(s, exact()).largestGradient, "one G for both");
     }
 
     @Test
