@@ -1,14 +1,18 @@
 package volvis.gui;
 
 import volvis.render.RenderOptions;
+import volvis.render.Scene;
+import volvis.render.View;
 
 /**
  * The user's quality knobs for frames made while dragging (not part of the scene). Event thread only.
  *
  * <p>With adaptation on (the default), the block size of the next drag frame is chosen from the measured
  * time of the last frame, like a level-of-detail "desired update rate": the renderer stays a pure function
- * of (scene, options); only this GUI policy looks at the clock. The user's block size is the starting
- * point before anything was measured and the block size used when adaptation is off.
+ * of (scene, options); only this GUI policy looks at the clock. A drag starts from the block size the last one
+ * ended with; when the scene has changed since (anything but the rotation: the transfer function, shading, mode,
+ * image size, zoom, a new volume), from the one the last full frame predicts. The user's block size is the
+ * starting point before anything was measured and the block size used when adaptation is off.
  */
 public final class InteractiveSettings {
     /** Default time budget of one drag frame. */
@@ -17,6 +21,13 @@ public final class InteractiveSettings {
     public static final int MAX_ADAPTIVE_BLOCK = 8;
     /** A finer block is taken only when it is predicted to fit this fraction of the target (no flicker). */
     static final double FINER_MARGIN = 0.8;
+    /**
+     * A frame of one ray per k×k block takes about 1/k^1.5 of the time at k = 1, not 1/k² (its ray count): the
+     * rays lie k pixels apart and share fewer cache lines, and a ray pays the same set-up per brick for fewer
+     * samples. Fitted on the perf scenes with Phong (64³ to 256³ volumes, 512², k = 2…8, step ×2: the time
+     * × k^1.5 × multiplier / the full frame's is 0.94–1.44; docs/performance.md, round 7).
+     */
+    static final double BLOCK_EXPONENT = 1.5;
 
     private boolean enabled = true;
     private boolean adaptive = true;
@@ -24,6 +35,7 @@ public final class InteractiveSettings {
     private double stepMultiplier = 2;
     private int blockSize = 3;
     private int adaptedBlockSize = -1; // -1: nothing measured yet
+    private Scene lastMeasured; // the scene of the frame adaptedBlockSize comes from, rotation taken out
 
     public boolean enabled() {
         return enabled;
@@ -76,41 +88,46 @@ public final class InteractiveSettings {
     }
 
     /**
-     * Learns from a finished drag frame the block size for the next one. Full frames are not used: their
-     * cost per ray does not predict a block frame's (measured once: a 256³ phantom's full frame predicted 19 ms
-     * for k = 3 at step ×2, which took 74 ms), so a new drag starts from the block size the last one ended with.
+     * Learns the block size for the next drag frame: from a drag frame, always; from a full frame, only when its
+     * scene differs from the one last measured (apart from the rotation), so that a drag on a heavier scene
+     * does not start with the block size of a lighter one.
      */
     public void frameDone(Frame f) {
-        if (!f.interactive() || f.millis() <= 0 || f.width() <= 0 || f.height() <= 0) {
-            return; // a full frame, or too fast to measure: keep what we have
+        if (f.millis() <= 0 || f.width() <= 0 || f.height() <= 0) {
+            return; // too fast to measure: keep what we have
+        }
+        Scene measured = unrotated(f.scene());
+        if (!f.interactive() && measured.equals(lastMeasured)) {
+            return; // the drag frames of this scene are the better measurement
         }
         RenderOptions o = f.options();
-        double millisPerSampledRay = f.millis() * o.stepMultiplier() / rays(f.width(), f.height(), o.blockSize());
-        adaptedBlockSize = chooseBlockSize(millisPerSampledRay, f.width(), f.height(), stepMultiplier,
-                o.blockSize(), targetMillis);
+        double millisAtFullQuality = f.millis() * Math.pow(o.blockSize(), BLOCK_EXPONENT) * o.stepMultiplier();
+        adaptedBlockSize = chooseBlockSize(millisAtFullQuality, stepMultiplier,
+                f.interactive() ? o.blockSize() : MAX_ADAPTIVE_BLOCK + 1, targetMillis);
+        lastMeasured = measured;
+    }
+
+    /** The scene with the view's rotation taken out: what a drag leaves unchanged. */
+    private static Scene unrotated(Scene s) {
+        View v = s.view();
+        return s.toBuilder().view(new View(0, 0, 0, v.zoom(), v.panX(), v.panY())).build();
     }
 
     /**
-     * The adaptation rule: the smallest block k in [1, {@link #MAX_ADAPTIVE_BLOCK}] whose predicted time
-     * fits the target, where a frame is predicted to cost {@code millisPerSampledRay} × rays(k) / multiplier
-     * (time grows with the number of rays and with the samples per ray, i.e. 1 / step multiplier). A block
-     * finer than {@code currentK} must fit {@link #FINER_MARGIN} × target, so noise does not make it flip
-     * between two sizes. When nothing fits, the coarsest block.
+     * The adaptation rule: the smallest block k in [1, {@link #MAX_ADAPTIVE_BLOCK}] whose predicted time fits
+     * the target, where a frame of block k and step multiplier m is predicted to take
+     * {@code millisAtFullQuality} / (k^{@link #BLOCK_EXPONENT} · m). A block finer than {@code currentK} must fit
+     * {@link #FINER_MARGIN} × target, so noise does not make it flip between two sizes (a full frame's
+     * prediction, with no current block, must fit it for every k). When nothing fits, the coarsest block.
      */
-    static int chooseBlockSize(double millisPerSampledRay, int width, int height, double multiplier,
-                               int currentK, double targetMillis) {
+    static int chooseBlockSize(double millisAtFullQuality, double multiplier, int currentK, double targetMillis) {
         for (int k = 1; k <= MAX_ADAPTIVE_BLOCK; k++) {
-            double predicted = millisPerSampledRay * rays(width, height, k) / multiplier;
+            double predicted = millisAtFullQuality / (Math.pow(k, BLOCK_EXPONENT) * multiplier);
             double budget = k < currentK ? FINER_MARGIN * targetMillis : targetMillis;
             if (predicted <= budget) {
                 return k;
             }
         }
         return MAX_ADAPTIVE_BLOCK;
-    }
-
-    /** Rays of a frame with one ray per k×k block (partial blocks at the right and bottom included). */
-    static long rays(int width, int height, int k) {
-        return (long) ((width + k - 1) / k) * ((height + k - 1) / k);
     }
 }

@@ -6,84 +6,93 @@ import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import volvis.render.RenderOptions;
 import volvis.render.Scene;
+import volvis.render.Shading;
+import volvis.render.ShadingModel;
+import volvis.render.View;
 
-/** The adaptation rule of the drag frames' block size, checked against a brute-force search of its definition. */
+/** The adaptation rule of the drag frames' block size, checked against a search of its definition. */
 class InteractiveSettingsTest {
-    /** Independent count of the rays of a w×h frame cast one per k×k block: the blocks that touch the image. */
-    private static long bruteForceRays(int w, int h, int k) {
-        long n = 0;
-        for (int y = 0; y < h; y += k) {
-            for (int x = 0; x < w; x += k) {
-                n++;
-            }
-        }
-        return n;
-    }
+    private static final int MAX = InteractiveSettings.MAX_ADAPTIVE_BLOCK;
+    private static final Scene SCENE = Scene.builder(Path.of("v.fld")).image(512, 512).build();
 
-    @Test
-    void countsTheRaysOfEveryBlockIncludingPartialOnes() {
-        for (int[] wh : new int[][] {{512, 512}, {500, 333}, {1, 1}, {7, 640}}) {
-            for (int k = 1; k <= 9; k++) {
-                assertEquals(bruteForceRays(wh[0], wh[1], k), InteractiveSettings.rays(wh[0], wh[1], k),
-                        wh[0] + "x" + wh[1] + " k=" + k);
+    /** The definition, searched from the coarsest block down: the finest k whose predicted time fits its budget. */
+    private static int expectedBlock(double millisAtFullQuality, double multiplier, int currentK, double target) {
+        int best = MAX;
+        for (int k = MAX; k >= 1; k--) {
+            double budget = k < currentK ? InteractiveSettings.FINER_MARGIN * target : target;
+            if (millisAtFullQuality / multiplier / (k * Math.sqrt(k)) <= budget) {
+                best = k;
             }
         }
+        return best;
     }
 
     @Test
     void picksTheSmallestBlockWhosePredictedTimeFitsTheTarget() {
-        int w = 512;
-        int h = 384;
         for (double fullMillis : new double[] {20, 60, 111, 335, 648, 5000}) {
             for (double multiplier : new double[] {1, 2, 3}) {
-                double perSampledRay = fullMillis / (w * h); // a full frame: multiplier 1, k = 1
-                int k = InteractiveSettings.chooseBlockSize(perSampledRay, w, h, multiplier,
-                        InteractiveSettings.MAX_ADAPTIVE_BLOCK + 1, 30);
-                int expected = InteractiveSettings.MAX_ADAPTIVE_BLOCK;
-                for (int j = InteractiveSettings.MAX_ADAPTIVE_BLOCK; j >= 1; j--) {
-                    double predicted = fullMillis / multiplier * bruteForceRays(w, h, j) / (w * h);
-                    if (predicted <= InteractiveSettings.FINER_MARGIN * 30) {
-                        expected = j;
-                    }
+                for (int current : new int[] {1, 3, 5, MAX + 1}) {
+                    assertEquals(expectedBlock(fullMillis, multiplier, current, 30),
+                            InteractiveSettings.chooseBlockSize(fullMillis, multiplier, current, 30),
+                            "full " + fullMillis + " ms, multiplier " + multiplier + ", current " + current);
                 }
-                assertEquals(expected, k, "full " + fullMillis + " ms, multiplier " + multiplier);
             }
         }
     }
 
     @Test
     void keepsTheCurrentBlockUnlessAFinerOneFitsWithMargin() {
-        int w = 512;
-        int h = 512;
-        // per-ray cost such that k = 2 is predicted at exactly 0.9 × target: fits, but not with the margin
         double target = 30;
-        double perRay = 0.9 * target / bruteForceRays(w, h, 2);
-        assertEquals(3, InteractiveSettings.chooseBlockSize(perRay, w, h, 1, 3, target));
-        assertEquals(2, InteractiveSettings.chooseBlockSize(perRay, w, h, 1, 2, target));
-        perRay = 0.7 * target / bruteForceRays(w, h, 2);
-        assertEquals(2, InteractiveSettings.chooseBlockSize(perRay, w, h, 1, 3, target));
+        // k = 2 predicted at exactly 0.9 × target (full-quality time / 2^1.5): fits, but not with the margin
+        double full = 2 * Math.sqrt(2) * 0.9 * target;
+        assertEquals(3, InteractiveSettings.chooseBlockSize(full, 1, 3, target));
+        assertEquals(2, InteractiveSettings.chooseBlockSize(full, 1, 2, target));
+        full = 2 * Math.sqrt(2) * 0.7 * target;
+        assertEquals(2, InteractiveSettings.chooseBlockSize(full, 1, 3, target));
         // too slow even for the coarsest block: the coarsest
-        assertEquals(InteractiveSettings.MAX_ADAPTIVE_BLOCK,
-                InteractiveSettings.chooseBlockSize(1.0, w, h, 1, 3, target));
+        assertEquals(MAX, InteractiveSettings.chooseBlockSize(1e6, 1, 3, target));
     }
 
     @Test
     void aSlowDragFrameMakesTheNextOneCoarserAndAFastOneFiner() {
         InteractiveSettings s = new InteractiveSettings();
         assertEquals(3, s.options(true).blockSize()); // nothing measured: the user's block size
-        Scene scene = Scene.builder(Path.of("v.fld")).image(512, 512).build();
-        RenderOptions drag = s.options(true);
-        s.frameDone(new Frame(new int[512 * 512], scene, drag, true, 111));
-        // 111 ms at k = 3 (171² rays) and step ×2: k = 6 (86² rays) is predicted at 28 ms, k = 5 (103²) at 40 ms
-        assertEquals(6, s.options(true).blockSize());
-        s.frameDone(new Frame(new int[512 * 512], scene, s.options(true), true, 10));
-        // 10 ms at k = 6: k = 3 is predicted at 39.5 ms, k = 4 (128²) at 22 ms ≤ 0.8 × 30
-        assertEquals(4, s.options(true).blockSize());
-        s.frameDone(new Frame(new int[512 * 512], scene, s.options(false), false, 900)); // full frames teach nothing
-        assertEquals(4, s.options(true).blockSize());
+        s.frameDone(new Frame(new int[512 * 512], SCENE, s.options(true), true, 60));
+        // 60 ms at k = 3 and step ×2 (k^1.5 = 5.196: 623.5 ms at full quality): k = 5 is predicted at
+        // 623.5 / (11.18 · 2) = 27.9 ms, k = 4 at 39 ms
+        assertEquals(5, s.options(true).blockSize());
+        s.frameDone(new Frame(new int[512 * 512], SCENE, s.options(true), true, 5));
+        // 5 ms at k = 5 (111.8 ms): k = 2 is predicted at 19.8 ms ≤ 0.8 × 30, k = 1 at 55.9 ms
+        assertEquals(2, s.options(true).blockSize());
         assertEquals(2, s.options(true).stepMultiplier());
         s.setAdaptive(false);
         assertEquals(3, s.options(true).blockSize());
         assertEquals(1, s.options(false).blockSize());
+    }
+
+    @Test
+    void aFullFrameSetsTheFirstDragBlockOnlyWhenTheSceneChanged() {
+        InteractiveSettings s = new InteractiveSettings();
+        // a first full frame of 300 ms: k = 4 is the finest predicted within 0.8 × 30 ms (300 / (8 · 2) = 18.75;
+        // k = 3: 28.9)
+        s.frameDone(new Frame(new int[512 * 512], SCENE, RenderOptions.full(), false, 300));
+        assertEquals(4, s.options(true).blockSize());
+        // the drag measures 28 ms at k = 4 (448 ms at full quality): k = 4 still fits the target and is kept
+        // (k = 3 is predicted at 43 ms)
+        Scene turned = SCENE.toBuilder().view(new View(40, 10, 0, 1, 0, 0)).build();
+        s.frameDone(new Frame(new int[512 * 512], turned, s.options(true), true, 28));
+        assertEquals(4, s.options(true).blockSize());
+        // the release frame, the same scene turned: the drag's measurement stands
+        s.frameDone(new Frame(new int[512 * 512], turned, RenderOptions.full(), false, 50));
+        assertEquals(4, s.options(true).blockSize());
+        // shading switched on: the full frame predicts again (2000 ms: k = 8 is predicted at 44 ms, beyond the
+        // budget, so the coarsest)
+        Scene shaded = turned.toBuilder().shading(Shading.of(ShadingModel.PHONG)).build();
+        s.frameDone(new Frame(new int[512 * 512], shaded, RenderOptions.full(), false, 2000));
+        assertEquals(MAX, s.options(true).blockSize());
+        // a zoom changes the cost too: 100 ms gives k = 2 (17.7 ms; k = 1: 50)
+        Scene zoomed = shaded.toBuilder().view(new View(40, 10, 0, 2, 0, 0)).build();
+        s.frameDone(new Frame(new int[512 * 512], zoomed, RenderOptions.full(), false, 100));
+        assertEquals(2, s.options(true).blockSize());
     }
 }
