@@ -46,6 +46,19 @@ final class EmptySpace {
     private final int lastZ;
     private final int bricksX;
     private final int bricksXY;
+    /**
+     * Per axis, {@link #exit}'s faces: at [b + reach] the far face of bricks b − reach … b + reach for a ray moving
+     * up (+∞ from the last brick on: the volume's own face), at [b − reach + MAX_CLEARANCE] the near face for one
+     * moving down (−∞ from the first brick down). Tables, not branches: a branch on "the last brick" that the
+     * profile saw rarely was compiled as never taken, and the first frame that took it threw the compiled ray
+     * loop away (a 78–110 ms drag frame when the MRI turned past 90°, docs/performance.md round 7).
+     */
+    private final double[] upperX;
+    private final double[] upperY;
+    private final double[] upperZ;
+    private final double[] lowerX;
+    private final double[] lowerY;
+    private final double[] lowerZ;
 
     /** visible is null for bounds only (MIP); dense is null unless the classification is composite's. */
     private EmptySpace(BrickMinMax bricks, double[] lower, double[] upper, boolean[] visible, boolean[] dense,
@@ -64,6 +77,29 @@ final class EmptySpace {
         this.lastZ = bricks.bricksZ() - 1;
         this.bricksX = bricks.bricksX();
         this.bricksXY = bricks.bricksX() * bricks.bricksY();
+        this.upperX = upperFaces(lastX);
+        this.upperY = upperFaces(lastY);
+        this.upperZ = upperFaces(lastZ);
+        this.lowerX = lowerFaces(lastX);
+        this.lowerY = lowerFaces(lastY);
+        this.lowerZ = lowerFaces(lastZ);
+    }
+
+    private static double[] upperFaces(int last) {
+        double[] f = new double[last + MAX_CLEARANCE + 1];
+        for (int far = 0; far < f.length; far++) {
+            f[far] = far >= last ? Double.POSITIVE_INFINITY : (far + 1) * BrickMinMax.SIDE - FACE_MARGIN;
+        }
+        return f;
+    }
+
+    private static double[] lowerFaces(int last) {
+        double[] f = new double[last + MAX_CLEARANCE + 1];
+        for (int i = 0; i < f.length; i++) {
+            int near = i - MAX_CLEARANCE;
+            f[i] = near <= 0 ? Double.NEGATIVE_INFINITY : near * BrickMinMax.SIDE + FACE_MARGIN;
+        }
+        return f;
     }
 
     /** These bounds with per-brick visibility (and, for composite, density) flags. */
@@ -244,8 +280,8 @@ final class EmptySpace {
         long brick = bx + (long) bricksX * by + (long) bricksXY * bz;
         // an invisible brick: the run may cover the whole invisible cube of bricks around it
         int reach = clearance == null ? 0 : Math.max(clearance[(int) brick] - 1, 0);
-        double t = Math.min(exit(x, rx, bx, reach, lastX),
-                Math.min(exit(y, ry, by, reach, lastY), exit(z, rz, bz, reach, lastZ)));
+        double t = Math.min(exit(x, rx, bx, reach, upperX, lowerX),
+                Math.min(exit(y, ry, by, reach, upperY, lowerY), exit(z, rz, bz, reach, upperZ, lowerZ)));
         // samples m = 0 … run − 1 with m < t, i.e. at least FACE_MARGIN inside every face
         double n = Math.ceil(t);
         int run = n >= 1 ? (n < Integer.MAX_VALUE ? (int) n : Integer.MAX_VALUE) : 1;
@@ -260,15 +296,13 @@ final class EmptySpace {
      * far face of the bricks b − reach … b + reach along one axis (infinite where that face would be the
      * volume's own: the ray leaves the volume there).
      */
-    private static double exit(double c, double r, int b, int reach, int last) {
+    private static double exit(double c, double r, int b, int reach, double[] upper, double[] lower) {
         // by the sign of r (+∞ for a zero d): no branch of its own for a still axis, which a ray first takes at an
         // axis-aligned view (the JIT would recompile the ray loop there, a visible hitch while dragging)
         if (r > 0) {
-            int far = b + reach;
-            return far >= last ? Double.POSITIVE_INFINITY : ((far + 1) * BrickMinMax.SIDE - FACE_MARGIN - c) * r;
+            return (upper[b + reach] - c) * r;
         }
-        int near = b - reach;
-        return near <= 0 ? Double.POSITIVE_INFINITY : (near * BrickMinMax.SIDE + FACE_MARGIN - c) * r;
+        return (lower[b - reach + MAX_CLEARANCE] - c) * r;
     }
 
     static int brick(long span) {

@@ -19,6 +19,14 @@ sealed interface RayFunction permits SlicerRay, MipRay, LmipRay, CompositingRay,
         return false;
     }
 
+    /**
+     * The function {@link RayTracer#primeEveryDirection} traces its priming rays with: this one, or one that
+     * computes the same colours but also takes the branches this one's priming rays would skip.
+     */
+    default RayFunction primer() {
+        return this;
+    }
+
     /** A fresh ray function, with its own scratch, for the frame's mode. */
     static RayFunction create(Frame frame) {
         return switch (frame.scene.mode()) {

@@ -10,6 +10,7 @@ final class RayTracer {
     private final Frame frame;
     private final Camera camera;
     private final RayFunction function;
+    private final RayFunction primer;
     private final boolean planar;
     private final double step;
     private final double invSx;
@@ -30,6 +31,7 @@ final class RayTracer {
         this.frame = frame;
         this.camera = frame.camera;
         this.function = function;
+        this.primer = function.primer();
         this.planar = function.samplesPlane();
         this.step = frame.step;
         this.invSx = 1 / frame.volume.spacing(0);
@@ -68,7 +70,8 @@ final class RayTracer {
      * direction signs, for a run that starts outside the volume and for the last brick along an axis as never
      * taken, and the first drag frame that takes one throws the compiled ray loop away (a frame of 40–200 ms in
      * the middle of a drag). Each priming ray runs through the centre from a little beyond the faces behind to
-     * a little beyond those ahead: a few thousand samples per frame.
+     * a little beyond those ahead: a few thousand samples per frame; with the function's {@link RayFunction#primer}
+     * too where it has one of its own.
      */
     void primeEveryDirection(double[] rgb) {
         if (planar) {
@@ -87,6 +90,9 @@ final class RayTracer {
             double dz = (octant & 4) == 0 ? slowest : -slowest;
             Camera.intersectBox(cx, cy, cz, dx, dy, dz, 2 * cx, 2 * cy, 2 * cz, t);
             function.trace(cx - n * dx, cy - n * dy, cz - n * dz, dx, dy, dz, 2 * n + 1, rgb);
+            if (primer != function) {
+                primer.trace(cx - n * dx, cy - n * dy, cz - n * dz, dx, dy, dz, 2 * n + 1, rgb);
+            }
         }
     }
 
@@ -100,7 +106,10 @@ final class RayTracer {
     static int sampleCount(double length, double step) {
         double limit = length + 1e-6 * step;
         long n = (long) Math.floor(limit / step) + 1;
-        while (n > 1 && (n - 1) * step > limit) {
+        // no test for n > 1 here: length ≥ 0 (clip gives t0 ≤ t1), so limit > 0 and n = 1 always stays; such a
+        // test is decided one way for every ray of an axis-aligned view, and the JIT compiled its other way
+        // (a ray shorter than a step) as never taken: the first oblique frame threw the ray loop away
+        while ((n - 1) * step > limit) {
             n--;
         }
         while (n * step <= limit) {

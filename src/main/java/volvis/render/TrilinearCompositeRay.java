@@ -100,6 +100,7 @@ final class TrilinearCompositeRay implements RayFunction {
     private final float lightX;
     private final float lightY;
     private final float lightZ;
+    private final Frame frame;
     private final double[] gradientCorners = new double[24];
     private final double[] shaded = new double[3];
 
@@ -139,6 +140,12 @@ final class TrilinearCompositeRay implements RayFunction {
     }
 
     TrilinearCompositeRay(Frame frame) {
+        this(frame, true);
+    }
+
+    /** @param skipping whether to skip invisible bricks (false only for {@link #primer}) */
+    private TrilinearCompositeRay(Frame frame, boolean skipping) {
+        this.frame = frame;
         BrickedVoxels voxels = frame.sampler.trilinearVoxels();
         this.bytes = voxels.bytes();
         this.shorts = voxels.shorts();
@@ -167,7 +174,7 @@ final class TrilinearCompositeRay implements RayFunction {
         this.bgG = frame.backgroundG;
         this.bgB = frame.backgroundB;
         this.earlyTermination = frame.options.earlyTermination();
-        this.space = frame.emptySpace;
+        this.space = skipping ? frame.emptySpace : null;
         this.shading = frame.shader.enabled();
         this.shader = frame.shader;
         this.lit = frame.shader instanceof Shader.Lit l ? l : null;
@@ -179,6 +186,18 @@ final class TrilinearCompositeRay implements RayFunction {
         this.lightX = (float) frame.wx;
         this.lightY = (float) frame.wy;
         this.lightZ = (float) frame.wz;
+    }
+
+    /**
+     * The same loop without empty-space skipping, for the priming rays: they start outside the volume, where the
+     * bricks are usually invisible and skipped, so with skipping the loop's clamped runs (a run with a sample
+     * outside the volume) would never be seen before the JIT compiles it; without, the priming ray's one run is
+     * clamped. (Frames of an axis-aligned view have no clamped run at all; the first drag frame away from it
+     * threw the compiled loop away: 84–89 ms on the MRI + Phong from azimuth 0, docs/performance.md round 7.)
+     */
+    @Override
+    public RayFunction primer() {
+        return space == null ? this : new TrilinearCompositeRay(frame, false);
     }
 
     @Override
@@ -219,7 +238,7 @@ final class TrilinearCompositeRay implements RayFunction {
             // positions are linear in k, so a run whose first and last samples lie in the volume needs no
             // clamping at all: the test is per run, not per sample
             int last = end - 1 - k;
-            boolean clamp = !(inside(px, py, pz) && inside(px + last * fdx, py + last * fdy, pz + last * fdz));
+            boolean clamp = !(inside(px, py, pz) & inside(px + last * fdx, py + last * fdy, pz + last * fdz));
             for (; k < end; k++, px += fdx, py += fdy, pz += fdz) {
                 long x = px;
                 long y = py;
@@ -403,8 +422,14 @@ final class TrilinearCompositeRay implements RayFunction {
         rgb[2] = b + rest * bgB;
     }
 
+    /**
+     * Whether a position lies in the volume: one test of the signs of all six distances to its faces (positions
+     * are below 2^62, so none overflows), not six branches, each of which one view can leave untaken (a clamped
+     * run starts slightly outside one face, by rounding): the JIT compiled such a branch as never taken, and the
+     * first frame of a view that took it threw the ray loop away (see {@link #primer}).
+     */
     private boolean inside(long x, long y, long z) {
-        return x >= 0 && x <= limitX && y >= 0 && y <= limitY && z >= 0 && z <= limitZ;
+        return (x | (limitX - x) | y | (limitY - y) | z | (limitZ - z)) >= 0;
     }
 
     /**

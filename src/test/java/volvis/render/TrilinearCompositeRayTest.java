@@ -91,6 +91,29 @@ class TrilinearCompositeRayTest {
         assertFalse(TrilinearCompositeRay.applies(frame(base.toBuilder().mode(Mode.MIP).build(), options, v, null, true)));
     }
 
+    @Test
+    void itsPrimerSkipsNothingAndGivesTheSameColours() {
+        // a ball in air: the bricks at the faces are invisible, where the priming rays start
+        Volume v = RaycastRendererFixtures.bytes(40, 36, 32, (i, j, k) -> {
+            double r = Math.sqrt((i - 20) * (i - 20) + (j - 17.5) * (j - 17.5) + (k - 16) * (k - 16));
+            return r < 12 ? (int) (250 - 12 * r) : 0;
+        });
+        TransferFunction t = tf(point(0, 0, 0, 0, 0), point(60, 0, 0, 0, 0), point(100, 0.8, 0.5, 0.2, 0.05),
+                point(250, 1, 1, 1, 0.6));
+        Scene s = scene(Mode.COMPOSITE, 40, 40).view(new View(33, 21, 0, 1, 0, 0)).transferFunction(t)
+                .shading(Shading.of(ShadingModel.PHONG)).step(0.5).build();
+        Frame frame = frame(s, RenderOptions.full(), v, v.gradients(), true);
+        assertTrue(frame.emptySpace.invisibleCount() > 0, "the test needs bricks to skip");
+        TrilinearCompositeRay fused = new TrilinearCompositeRay(frame);
+        RayFunction primer = fused.primer();
+        assertTrue(primer != fused && primer instanceof TrilinearCompositeRay, "a loop of its own");
+        assertTrue(primer.primer() == primer, "without skipping it primes itself");
+        // the same colours (dense bricks read the stored gradients in float, the primer in double: rounding)
+        int visible = RaycastRendererFixtures.compareEveryPixel(frame, new RayTracer(frame, fused),
+                new RayTracer(frame, primer), (expected, actual, where) -> assertEquals(expected, actual, TOLERANCE, where));
+        assertTrue(visible > 150, "visible pixels: " + visible);
+    }
+
     /** Compares both loops on random scenes over {@code v}; returns the number of rays that hit something visible. */
     private int compareOn(Volume v, Random random, int trials, int size) {
         ShadingModel[] models = ShadingModel.values();
