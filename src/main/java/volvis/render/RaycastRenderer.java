@@ -281,9 +281,9 @@ public final class RaycastRenderer {
     /**
      * Interactive frames from this block size on read per-sample gradients even where stored ones exist. Their
      * rays lie 2–4 voxels apart, so neighbouring rays share few cache lines of the 12-byte-a-voxel store while
-     * the voxels they difference are a quarter to a sixth of its size: measured (docs/performance.md, round 7)
-     * at 0.60–1.0 of the stored gradients' time for blocks of 3 and 4 on the 256³ phantom, the MRI and the CT
-     * with Phong, and mixed for blocks of 2 (0.83–1.23). Full frames keep the stored ones (there 1.27–1.75×
+     * the voxels they difference are a sixth (8-bit) or a third (16-bit) of its size: measured (docs/performance.md,
+     * round 7) at 0.60–1.06 of the stored gradients' time for blocks of 3 to 6 on the 256³ phantom, the MRI and
+     * the CT with Phong, and mixed for blocks of 2 (0.83–1.23). Full frames keep the stored ones (there 1.03–1.75×
      * faster). Both are the same field (SCENE.md's gradients), the stored one rounded to float.
      */
     static final int PER_SAMPLE_GRADIENTS_FROM_BLOCK = 3;
