@@ -39,10 +39,15 @@ public final class RaycastRenderer {
 
     private final Volume volume;
     private volatile Volume spacedVolume;
-    private volatile TransferTable transferTable;
+    /**
+     * The last two transfer tables and classifications, most recent first: a drag's coarser step has a table
+     * (and a classification keyed by it) of its own, and with one slot each drag start and release rebuilt
+     * them (19.5 and 16.8 ms on the 512³ phantom's 262 144 bricks, 2.5 ms at 256³).
+     */
+    private volatile List<TransferTable> tables = List.of();
     private volatile GradientCache gradientCache;
     private volatile SpaceCache boundsCache;
-    private volatile SpaceCache spaceCache;
+    private volatile List<SpaceCache> spaceCaches = List.of();
     private volatile boolean skipping = true;
     private volatile BrickedVoxels bricked;
     private ThreadPoolExecutor pool; // guarded by this
@@ -148,12 +153,15 @@ public final class RaycastRenderer {
     private TransferTable table(Scene scene, RenderOptions options, Volume spaced) {
         TransferFunction tf = scene.effectiveTransferFunction(spaced);
         double exponent = Frame.opacityExponent(scene, options, spaced);
-        TransferTable cached = transferTable;
-        if (cached != null && cached.matches(tf, spaced.min(), spaced.max(), exponent)) {
-            return cached;
+        List<TransferTable> cached = tables;
+        for (TransferTable t : cached) {
+            if (t.matches(tf, spaced.min(), spaced.max(), exponent)) {
+                tables = mostRecentFirst(t, cached);
+                return t;
+            }
         }
         TransferTable t = TransferTable.build(tf, spaced.min(), spaced.max(), exponent);
-        transferTable = t;
+        tables = mostRecentFirst(t, cached);
         return t;
     }
 
@@ -182,8 +190,8 @@ public final class RaycastRenderer {
 
     /** The last classified empty-space table (for tests), or null. */
     EmptySpace spaceForTests() {
-        SpaceCache c = spaceCache;
-        return c == null ? null : c.space;
+        List<SpaceCache> c = spaceCaches;
+        return c.isEmpty() ? null : c.get(0).space;
     }
 
     /**
@@ -252,9 +260,12 @@ public final class RaycastRenderer {
             case KNISS -> scene.kniss();
             default -> throw new IllegalStateException(mode.toString());
         };
-        SpaceCache c = spaceCache;
-        if (c != null && c.isFor(spaced, filter, key)) {
-            return c.space;
+        List<SpaceCache> cached = spaceCaches;
+        for (SpaceCache c : cached) {
+            if (c.isFor(spaced, filter, key)) {
+                spaceCaches = mostRecentFirst(c, cached);
+                return c.space;
+            }
         }
         EmptySpace space = switch (mode) {
             case COMPOSITE -> bounds.visibleWhereOpaque(table);
@@ -274,8 +285,18 @@ public final class RaycastRenderer {
             }
             default -> throw new IllegalStateException(mode.toString());
         };
-        spaceCache = new SpaceCache(spaced, filter, key, space);
+        spaceCaches = mostRecentFirst(new SpaceCache(spaced, filter, key, space), cached);
         return space;
+    }
+
+    /** {@code first}, then the most recent other entry of {@code cached}: a cache of the last two. */
+    private static <T> List<T> mostRecentFirst(T first, List<T> cached) {
+        for (T other : cached) {
+            if (other != first) {
+                return List.of(first, other);
+            }
+        }
+        return List.of(first);
     }
 
     /**

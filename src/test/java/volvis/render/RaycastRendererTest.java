@@ -118,6 +118,26 @@ class RaycastRendererTest {
     }
 
     @Test
+    void aDragAndTheFullFramesAroundItShareTheirTablesAndClassifications() {
+        RaycastRenderer r = new RaycastRenderer(WAVES);
+        Scene s = compositeScene(16, 16);
+        RenderOptions drag = RenderOptions.interactive(2, 3);
+        Frame full = r.frame(s, exact());
+        Frame dragged = r.frame(s, drag);
+        assertTrue(full.transferTable != dragged.transferTable, "step ×2: a table of its own");
+        // back and forth: neither is rebuilt
+        assertSame(full.transferTable, r.frame(s, exact()).transferTable);
+        assertSame(full.emptySpace, r.frame(s, exact()).emptySpace);
+        assertSame(dragged.transferTable, r.frame(s, drag).transferTable);
+        assertSame(dragged.emptySpace, r.frame(s, drag).emptySpace);
+        // a third step evicts the one used longest ago (the full frame's), not the last one
+        Frame third = r.frame(s, RenderOptions.interactive(3, 3));
+        assertSame(dragged.transferTable, r.frame(s, drag).transferTable);
+        assertSame(third.transferTable, r.frame(s, RenderOptions.interactive(3, 3)).transferTable);
+        assertTrue(full.transferTable != r.frame(s, exact()).transferTable, "evicted, rebuilt");
+    }
+
+    @Test
     void filledBlocksRepeatOneRayPerBlock() {
         RaycastRenderer r = new RaycastRenderer(WAVES);
         Scene s = compositeScene(37, 29);
