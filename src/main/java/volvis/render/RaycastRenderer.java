@@ -260,7 +260,8 @@ public final class RaycastRenderer {
             case KNISS -> scene.kniss();
             default -> throw new IllegalStateException(mode.toString());
         };
-        List<SpaceCache> cached = spaceCaches;
+        // only this volume's: an entry for an earlier spacing would keep that volume (and its gradients) alive
+        List<SpaceCache> cached = spaceCaches.stream().filter(c -> c.volume == spaced).toList();
         for (SpaceCache c : cached) {
             if (c.isFor(spaced, filter, key)) {
                 spaceCaches = mostRecentFirst(c, cached);
