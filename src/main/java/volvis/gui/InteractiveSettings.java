@@ -28,6 +28,12 @@ public final class InteractiveSettings {
      * × k^1.5 × multiplier / the full frame's is 0.94–1.44; docs/performance.md, round 7).
      */
     static final double BLOCK_EXPONENT = 1.5;
+    /**
+     * A full frame predicts a drag frame less well than a drag frame does (that ratio reached 1.44 on the 64³–256³
+     * perf scenes and 1.8 on the 512³ phantom, whose rays are 1.7 voxels apart already at k = 1): its time counts
+     * this much more, so that the first drag frame fits, and the next frames refine the block.
+     */
+    static final double FULL_FRAME_CAUTION = 1.5;
 
     private boolean enabled = true;
     private boolean adaptive = true;
@@ -101,7 +107,8 @@ public final class InteractiveSettings {
             return; // the drag frames of this scene are the better measurement
         }
         RenderOptions o = f.options();
-        double millisAtFullQuality = f.millis() * Math.pow(o.blockSize(), BLOCK_EXPONENT) * o.stepMultiplier();
+        double millisAtFullQuality = f.millis() * Math.pow(o.blockSize(), BLOCK_EXPONENT) * o.stepMultiplier()
+                * (f.interactive() ? 1 : FULL_FRAME_CAUTION);
         adaptedBlockSize = chooseBlockSize(millisAtFullQuality, stepMultiplier,
                 f.interactive() ? o.blockSize() : MAX_ADAPTIVE_BLOCK + 1, targetMillis);
         lastMeasured = measured;

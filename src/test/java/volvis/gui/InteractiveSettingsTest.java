@@ -73,26 +73,27 @@ class InteractiveSettingsTest {
     @Test
     void aFullFrameSetsTheFirstDragBlockOnlyWhenTheSceneChanged() {
         InteractiveSettings s = new InteractiveSettings();
-        // a first full frame of 300 ms: k = 4 is the finest predicted within 0.8 × 30 ms (300 / (8 · 2) = 18.75;
-        // k = 3: 28.9)
+        double caution = InteractiveSettings.FULL_FRAME_CAUTION;
+        // a first full frame of 300 ms counts as 450: k = 5 is the finest predicted within 0.8 × 30 ms
+        // (450 / (11.18 · 2) = 20.1; k = 4: 28.1)
+        assertEquals(1.5, caution);
         s.frameDone(new Frame(new int[512 * 512], SCENE, RenderOptions.full(), false, 300));
-        assertEquals(4, s.options(true).blockSize());
-        // the drag measures 28 ms at k = 4 (448 ms at full quality): k = 4 still fits the target and is kept
-        // (k = 3 is predicted at 43 ms)
+        assertEquals(5, s.options(true).blockSize());
+        // the drag measures 12 ms at k = 5 (268 ms at full quality): k = 4 (16.8 ms ≤ 24; k = 3: 25.8)
         Scene turned = SCENE.toBuilder().view(new View(40, 10, 0, 1, 0, 0)).build();
-        s.frameDone(new Frame(new int[512 * 512], turned, s.options(true), true, 28));
+        s.frameDone(new Frame(new int[512 * 512], turned, s.options(true), true, 12));
         assertEquals(4, s.options(true).blockSize());
         // the release frame, the same scene turned: the drag's measurement stands
         s.frameDone(new Frame(new int[512 * 512], turned, RenderOptions.full(), false, 50));
         assertEquals(4, s.options(true).blockSize());
-        // shading switched on: the full frame predicts again (2000 ms: k = 8 is predicted at 44 ms, beyond the
-        // budget, so the coarsest)
+        // shading switched on: the full frame predicts again (2000 ms, counted 3000: k = 8 is predicted at 66 ms,
+        // beyond the budget, so the coarsest)
         Scene shaded = turned.toBuilder().shading(Shading.of(ShadingModel.PHONG)).build();
         s.frameDone(new Frame(new int[512 * 512], shaded, RenderOptions.full(), false, 2000));
         assertEquals(MAX, s.options(true).blockSize());
-        // a zoom changes the cost too: 100 ms gives k = 2 (17.7 ms; k = 1: 50)
+        // a zoom changes the cost too: 100 ms (150) gives k = 3 (14.4 ms; k = 2: 26.5)
         Scene zoomed = shaded.toBuilder().view(new View(40, 10, 0, 2, 0, 0)).build();
         s.frameDone(new Frame(new int[512 * 512], zoomed, RenderOptions.full(), false, 100));
-        assertEquals(2, s.options(true).blockSize());
+        assertEquals(3, s.options(true).blockSize());
     }
 }
