@@ -230,11 +230,16 @@ public final class RaycastRenderer {
     }
 
     static boolean storesGradients(Volume v) {
-        String forced = System.getProperty("volvis.gradients", ""); // "stored" or "computed": for measurements
+        String forced = forcedGradients();
         if (!forced.isEmpty()) {
             return forced.equals("stored");
         }
         return v.hasGradients() || 12L * v.voxelCount() <= Runtime.getRuntime().maxMemory() / 4;
+    }
+
+    /** -Dvolvis.gradients: "stored" or "computed" for every frame (for measurements), or "" (the renderer picks). */
+    private static String forcedGradients() {
+        return System.getProperty("volvis.gradients", "");
     }
 
     /** The frame's empty-space skipping, rebuilt only when the volume, filter or classification changes; or null. */
@@ -260,8 +265,7 @@ public final class RaycastRenderer {
             case KNISS -> scene.kniss();
             default -> throw new IllegalStateException(mode.toString());
         };
-        // only this volume's: an entry for an earlier spacing would keep that volume (and its gradients) alive
-        List<SpaceCache> cached = spaceCaches.stream().filter(c -> c.volume == spaced).toList();
+        List<SpaceCache> cached = spaceCaches;
         for (SpaceCache c : cached) {
             if (c.isFor(spaced, filter, key)) {
                 spaceCaches = mostRecentFirst(c, cached);
@@ -286,12 +290,20 @@ public final class RaycastRenderer {
             }
             default -> throw new IllegalStateException(mode.toString());
         };
-        spaceCaches = mostRecentFirst(new SpaceCache(spaced, filter, key, space), cached);
+        // beside this volume's entries only: one for an earlier spacing would keep that volume (and its gradients) alive
+        spaceCaches = mostRecentFirst(new SpaceCache(spaced, filter, key, space),
+                cached.stream().filter(c -> c.volume == spaced).toList());
         return space;
     }
 
-    /** {@code first}, then the most recent other entry of {@code cached}: a cache of the last two. */
+    /**
+     * {@code first}, then the most recent other entry of {@code cached}: a cache of the last two. {@code cached}
+     * itself when {@code first} leads it already (a frame like the last allocates nothing).
+     */
     private static <T> List<T> mostRecentFirst(T first, List<T> cached) {
+        if (!cached.isEmpty() && cached.get(0) == first) {
+            return cached;
+        }
         for (T other : cached) {
             if (other != first) {
                 return List.of(first, other);
@@ -313,8 +325,8 @@ public final class RaycastRenderer {
     /** The gradients of one spaced volume: {@code source} (stored or per-sample), and per-sample ones beside it. */
     private record GradientCache(Volume volume, GradientField source, OnTheFlyGradients perSample, double largest) {
         GradientField fieldFor(RenderOptions options) {
-            boolean forced = !System.getProperty("volvis.gradients", "").isEmpty();
-            return options.blockSize() >= PER_SAMPLE_GRADIENTS_FROM_BLOCK && !forced ? perSample : source;
+            boolean large = options.blockSize() >= PER_SAMPLE_GRADIENTS_FROM_BLOCK;
+            return large && forcedGradients().isEmpty() ? perSample : source;
         }
     }
 
