@@ -38,6 +38,8 @@ final class EmptySpace {
     private final byte[] clearance;
     /** Per brick, whether most of its voxels look visible: a speed hint for the composite loop (else null). */
     private final boolean[] dense;
+    /** Per brick, the largest {@link #upper} over the cube of bricks within {@link #REGION_REACH} of it (MIP's regions). */
+    private final double[] regionUpper;
     private final int maxX;
     private final int maxY;
     private final int maxZ;
@@ -61,11 +63,12 @@ final class EmptySpace {
     private final double[] lowerZ;
 
     /** visible is null for bounds only (MIP); dense is null unless the classification is composite's. */
-    private EmptySpace(BrickMinMax bricks, double[] lower, double[] upper, boolean[] visible, boolean[] dense,
-                       int maxX, int maxY, int maxZ) {
+    private EmptySpace(BrickMinMax bricks, double[] lower, double[] upper, double[] regionUpper, boolean[] visible,
+                       boolean[] dense, int maxX, int maxY, int maxZ) {
         this.bricks = bricks;
         this.lower = lower;
         this.upper = upper;
+        this.regionUpper = regionUpper;
         this.visible = visible;
         this.dense = dense;
         this.clearance = visible == null ? null : clearance(visible, bricks.bricksX(), bricks.bricksY(), bricks.bricksZ());
@@ -104,7 +107,7 @@ final class EmptySpace {
 
     /** These bounds with per-brick visibility (and, for composite, density) flags. */
     private EmptySpace classified(boolean[] vis, boolean[] full) {
-        return new EmptySpace(bricks, lower, upper, vis, full, maxX, maxY, maxZ);
+        return new EmptySpace(bricks, lower, upper, regionUpper, vis, full, maxX, maxY, maxZ);
     }
 
     /** Bounds only (MIP decides per ray with {@link #upper}). */
@@ -120,7 +123,40 @@ final class EmptySpace {
             lo[i] = Math.max(b.min(i) - overshoot * range, v.min()) - margin;
             hi[i] = Math.min(b.max(i) + overshoot * range, v.max()) + margin;
         }
-        return new EmptySpace(b, lo, hi, null, null, v.dimX() - 1, v.dimY() - 1, v.dimZ() - 1);
+        double[] region = regionMaxima(hi, b.bricksX(), b.bricksY(), b.bricksZ(), REGION_REACH);
+        return new EmptySpace(b, lo, hi, region, null, null, v.dimX() - 1, v.dimY() - 1, v.dimZ() - 1);
+    }
+
+    /**
+     * How far (in bricks, per axis) a MIP region reaches around its centre brick: a ray lists its samples in
+     * runs through such cubes of 3³ bricks, about a third as many runs as brick by brick, and skips a whole
+     * region whose bound cannot exceed its maximum (reach 2 measured 1.03–1.13 times reach 1's MIP time, on
+     * all three perf volumes).
+     */
+    static final int REGION_REACH = 1;
+
+    /** Per brick, the largest of {@code values} over the bricks within {@code reach} of it on every axis (three 1-D passes). */
+    static double[] regionMaxima(double[] values, int nx, int ny, int nz, int reach) {
+        double[] a = values.clone();
+        double[] b = new double[a.length];
+        int[] stride = {1, nx, nx * ny};
+        int[] size = {nx, ny, nz};
+        for (int axis = 0; axis < 3; axis++) {
+            int st = stride[axis];
+            int n = size[axis];
+            for (int i = 0; i < a.length; i++) {
+                int at = (i / st) % n;
+                double m = a[i];
+                for (int d = Math.max(-reach, -at); d <= Math.min(reach, n - 1 - at); d++) {
+                    m = Math.max(m, a[i + d * st]);
+                }
+                b[i] = m;
+            }
+            double[] t = a;
+            a = b;
+            b = t;
+        }
+        return a;
     }
 
     /** Visible bricks: those whose value bounds meet [from, to] (isosurface, Levoy and Kniss opacity support). */
@@ -271,6 +307,23 @@ final class EmptySpace {
      * brick whatever the rounding, and the next run starts at the first sample beyond the face.
      */
     long span(double x, double y, double z, double dx, double dy, double dz, double rx, double ry, double rz) {
+        return runAt(x, y, z, rx, ry, rz, false);
+    }
+
+    /**
+     * As {@link #span}, but the run is every sample in the cube of bricks within {@link #REGION_REACH} of the
+     * sample's brick (bounded by {@link #regionUpper}), for MIP.
+     */
+    long regionSpan(double x, double y, double z, double rx, double ry, double rz) {
+        return runAt(x, y, z, rx, ry, rz, true);
+    }
+
+    /** An upper bound on every value sampled in the region around {@code brick} ({@link #regionSpan}). */
+    double regionUpper(int brick) {
+        return regionUpper[brick];
+    }
+
+    private long runAt(double x, double y, double z, double rx, double ry, double rz, boolean region) {
         double cx = x < 0 ? 0 : (x > maxX ? maxX : x);
         double cy = y < 0 ? 0 : (y > maxY ? maxY : y);
         double cz = z < 0 ? 0 : (z > maxZ ? maxZ : z);
@@ -278,8 +331,8 @@ final class EmptySpace {
         int by = Math.min((int) cy >> BrickMinMax.SHIFT, lastY);
         int bz = Math.min((int) cz >> BrickMinMax.SHIFT, lastZ);
         long brick = bx + (long) bricksX * by + (long) bricksXY * bz;
-        // an invisible brick: the run may cover the whole invisible cube of bricks around it
-        int reach = clearance == null ? 0 : Math.max(clearance[(int) brick] - 1, 0);
+        // a MIP region, or an invisible brick: the run may cover the whole invisible cube of bricks around it
+        int reach = region ? REGION_REACH : clearance == null ? 0 : Math.max(clearance[(int) brick] - 1, 0);
         double t = Math.min(exit(x, rx, bx, reach, upperX, lowerX),
                 Math.min(exit(y, ry, by, reach, upperY, lowerY), exit(z, rz, bz, reach, upperZ, lowerZ)));
         // samples m = 0 … run − 1 with m < t, i.e. at least FACE_MARGIN inside every face

@@ -1,5 +1,6 @@
 package volvis.render;
 
+import java.util.Arrays;
 
 /** {@code mip}: the largest sample value along the ray, mapped by the scene's mapping. */
 final class MipRay implements RayFunction {
@@ -8,11 +9,19 @@ final class MipRay implements RayFunction {
     private final double ceiling;
     private final ValueColoring coloring;
     private final EmptySpace space;
+    // the current ray's region runs: samples regionStart … regionEnd − 1 and their bound (scratch, grown as needed)
+    private int[] regionStart = new int[32];
+    private int[] regionEnd = new int[32];
+    private double[] regionUpper = new double[32];
+    /** Regions left to sample, highest bound first. */
+    private int[] order = new int[32];
 
     MipRay(Frame frame) {
-        this.sampler = frame.sampler.cursor();
-        this.ceiling = frame.volume.max();
         this.space = frame.emptySpace;
+        // with skipping, cells are skipped by their largest corner too (one read; without, the cursor reads the corners)
+        boolean bounded = space != null && frame.sampler.trilinearVoxels() != null;
+        this.sampler = bounded ? frame.sampler.cursor().boundedBy(frame.volume.cellMaxima()) : frame.sampler.cursor();
+        this.ceiling = frame.volume.max();
         this.coloring = new ValueColoring(frame);
     }
 
@@ -22,28 +31,83 @@ final class MipRay implements RayFunction {
     }
 
     /**
-     * The largest of the count samples (count ≥ 1), skipping bricks and cells whose values cannot exceed it
-     * and stopping once it reaches the volume's largest voxel: all exact, the result is the same.
+     * The largest of the count samples (count ≥ 1), exactly, but not in ray order. The ray is listed in runs
+     * through regions of bricks ({@link EmptySpace#regionSpan}), each with an upper bound; the region with the
+     * highest bound is sampled first, so that the maximum is high early, then the others whose bound still
+     * exceeds it, highest first, brick by brick, skipping bricks (and, inside a brick, cells) that cannot exceed
+     * it; it stops when no region is left that could, or at the volume's largest voxel. A maximum does not
+     * depend on the order and every skip is of samples that cannot raise it, so the result is the same.
+     * (In ray order and brick by brick, as before: MRI 1.10, CT 1.27, phantom 512³ 1.23 times this one's time,
+     * docs/performance.md round 8.)
      */
     double maximum(double x0, double y0, double z0, double dx, double dy, double dz, int count) {
-        double max = Double.NEGATIVE_INFINITY;
-        double rx = EmptySpace.reciprocal(dx); // for the brick runs, once per ray
+        if (space == null) {
+            return sampler.maximum(x0, y0, z0, dx, dy, dz, 0, count, Double.NEGATIVE_INFINITY);
+        }
+        double rx = EmptySpace.reciprocal(dx); // for the runs, once per ray
         double ry = EmptySpace.reciprocal(dy);
         double rz = EmptySpace.reciprocal(dz);
-        int k = 0;
-        while (k < count && max < ceiling) {
-            int end = count;
-            if (space != null) {
-                long span = space.span(x0 + k * dx, y0 + k * dy, z0 + k * dz, dx, dy, dz, rx, ry, rz);
-                end = (int) Math.min(count, (long) k + EmptySpace.run(span));
-                if (space.upper(EmptySpace.brick(span)) <= max) {
-                    k = end;
-                    continue;
-                }
+        int regions = listRegions(x0, y0, z0, dx, dy, dz, rx, ry, rz, count);
+        int best = 0;
+        for (int i = 1; i < regions; i++) {
+            if (regionUpper[i] > regionUpper[best]) {
+                best = i;
             }
-            max = sampler.maximum(x0, y0, z0, dx, dy, dz, k, end, max);
+        }
+        double max = walk(x0, y0, z0, dx, dy, dz, rx, ry, rz, regionStart[best], regionEnd[best], Double.NEGATIVE_INFINITY);
+        // the regions that can still exceed it, highest bound first (an insertion sort: few are left)
+        int left = 0;
+        for (int i = 0; i < regions; i++) {
+            double u = regionUpper[i];
+            if (i == best || !(u > max)) {
+                continue;
+            }
+            int j = left++;
+            while (j > 0 && regionUpper[order[j - 1]] < u) {
+                order[j] = order[j - 1];
+                j--;
+            }
+            order[j] = i;
+        }
+        for (int c = 0; c < left && max < ceiling && regionUpper[order[c]] > max; c++) {
+            max = walk(x0, y0, z0, dx, dy, dz, rx, ry, rz, regionStart[order[c]], regionEnd[order[c]], max);
+        }
+        return max;
+    }
+
+    /** Samples from … to − 1, brick by brick: the largest of max and the samples of bricks whose bound exceeds it. */
+    private double walk(double x0, double y0, double z0, double dx, double dy, double dz, double rx, double ry, double rz,
+                        int from, int to, double max) {
+        for (int k = from; k < to && max < ceiling; ) {
+            long span = space.span(x0 + k * dx, y0 + k * dy, z0 + k * dz, dx, dy, dz, rx, ry, rz);
+            int end = (int) Math.min(to, (long) k + EmptySpace.run(span));
+            if (space.upper(EmptySpace.brick(span)) > max) {
+                max = sampler.maximum(x0, y0, z0, dx, dy, dz, k, end, max);
+            }
             k = end;
         }
         return max;
+    }
+
+    /** Lists the ray's region runs into regionStart, regionEnd and regionUpper; returns how many there are. */
+    private int listRegions(double x0, double y0, double z0, double dx, double dy, double dz, double rx, double ry, double rz,
+                            int count) {
+        int regions = 0;
+        for (int k = 0; k < count; ) {
+            long span = space.regionSpan(x0 + k * dx, y0 + k * dy, z0 + k * dz, rx, ry, rz);
+            int end = (int) Math.min(count, (long) k + EmptySpace.run(span));
+            if (regions == regionStart.length) {
+                regionStart = Arrays.copyOf(regionStart, 2 * regions);
+                regionEnd = Arrays.copyOf(regionEnd, 2 * regions);
+                regionUpper = Arrays.copyOf(regionUpper, 2 * regions);
+                order = new int[2 * regions];
+            }
+            regionStart[regions] = k;
+            regionEnd[regions] = end;
+            regionUpper[regions] = space.regionUpper(EmptySpace.brick(span));
+            regions++;
+            k = end;
+        }
+        return regions;
     }
 }

@@ -1,5 +1,6 @@
 package volvis.render;
 
+import volvis.volume.CellMaxima;
 import volvis.volume.Volume;
 
 /**
@@ -51,6 +52,10 @@ final class VoxelCursor {
     private TransferTable.VoxelRanges classifier;
     /** Whether the classifier gives α' = 0 on the cached cell's whole corner range. */
     private boolean cellTransparent;
+    /** For {@link #maximum}: every cell's largest corner ({@link CellMaxima#raw}), or null (then read per cell). */
+    private short[] cellMaxima;
+    private int cellMaximaY;
+    private int cellMaximaZ;
 
     /** A pass-through cursor (filters without a cached path). */
     VoxelCursor(VoxelSampler shared) {
@@ -88,6 +93,20 @@ final class VoxelCursor {
         this.classifier = cached && table != null && table.tabulated()
                 ? table.voxelRanges(volume.min(), volume.max()) : null;
         this.cellX = -1; // recompute the cached cell's flag
+        return this;
+    }
+
+    /**
+     * Makes {@link #maximum} test a sample's cell against {@code maxima} (one read) before it reads the cell's
+     * eight corners, which a cell that cannot raise the maximum then never needs. Only for the cached
+     * trilinear path (elsewhere it changes nothing). Returns this cursor.
+     */
+    VoxelCursor boundedBy(CellMaxima maxima) {
+        if (cached) {
+            this.cellMaxima = maxima.raw();
+            this.cellMaximaY = maxima.strideY();
+            this.cellMaximaZ = maxima.strideZ();
+        }
         return this;
     }
 
@@ -160,6 +179,9 @@ final class VoxelCursor {
             int ix = Math.min((int) x, lastX);
             int iy = Math.min((int) y, lastY);
             int iz = Math.min((int) z, lastZ);
+            if (cellMaxima != null && (cellMaxima[ix + cellMaximaY * iy + cellMaximaZ * iz] & 0xFFFF) <= max) {
+                continue; // the cell's corners are not even read
+            }
             if (((ix ^ cellX) | (iy ^ cellY) | (iz ^ cellZ)) != 0) { // one branch, not three
                 load(ix, iy, iz);
             }

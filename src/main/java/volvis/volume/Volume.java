@@ -221,6 +221,14 @@ public final class Volume {
         return derived.bricks(this, BrickMinMax.padFor(filter));
     }
 
+    /**
+     * The largest corner of every trilinear cell ({@link CellMaxima}), built on first use and cached; independent of
+     * the spacing, like the bricks.
+     */
+    public CellMaxima cellMaxima() {
+        return derived.cellMaxima(this);
+    }
+
     /** Whether the gradients have been computed already (for tests of laziness and for progress display). */
     public boolean hasGradients() {
         return derived.hasGradients();
@@ -242,13 +250,15 @@ public final class Volume {
         private volatile int[] range;
         private volatile long[] histogram;
         private volatile GradientVolume gradients;
+        private volatile CellMaxima cellMaxima;
         private final BrickMinMax[] bricks = new BrickMinMax[2]; // by padding; guarded by this
 
-        /** A new cache for the same voxels at another spacing: value statistics and bricks carry over, gradients do not. */
+        /** A new cache for the same voxels at another spacing: value statistics, bricks and cell maxima carry over, gradients do not. */
         DerivedData forOtherSpacing() {
             DerivedData d = new DerivedData();
             d.range = range;
             d.histogram = histogram;
+            d.cellMaxima = cellMaxima;
             synchronized (this) {
                 System.arraycopy(bricks, 0, d.bricks, 0, bricks.length);
             }
@@ -286,6 +296,19 @@ public final class Volume {
                 }
             }
             return h;
+        }
+
+        CellMaxima cellMaxima(Volume v) {
+            CellMaxima m = cellMaxima;
+            if (m == null) {
+                synchronized (this) {
+                    if (cellMaxima == null) {
+                        cellMaxima = CellMaxima.compute(v);
+                    }
+                    m = cellMaxima;
+                }
+            }
+            return m;
         }
 
         GradientVolume gradients(Volume v) {

@@ -184,6 +184,76 @@ class EmptySpaceTest {
         assertTrue(longRuns > 100, "cubes of several bricks must have been crossed: " + longRuns);
     }
 
+    @Test
+    void regionMaximaAreTheLargestBoundWithinReachOnEveryAxis() {
+        Random random = new Random(17);
+        int nx = 5;
+        int ny = 4;
+        int nz = 3;
+        double[] values = new double[nx * ny * nz];
+        for (int i = 0; i < values.length; i++) {
+            values[i] = random.nextInt(1000);
+        }
+        for (int reach = 0; reach <= 2; reach++) {
+            double[] m = EmptySpace.regionMaxima(values, nx, ny, nz, reach);
+            for (int z = 0; z < nz; z++) {
+                for (int y = 0; y < ny; y++) {
+                    for (int x = 0; x < nx; x++) {
+                        double expected = Double.NEGATIVE_INFINITY;
+                        for (int c = Math.max(z - reach, 0); c <= Math.min(z + reach, nz - 1); c++) {
+                            for (int b = Math.max(y - reach, 0); b <= Math.min(y + reach, ny - 1); b++) {
+                                for (int a = Math.max(x - reach, 0); a <= Math.min(x + reach, nx - 1); a++) {
+                                    expected = Math.max(expected, values[a + nx * (b + ny * c)]);
+                                }
+                            }
+                        }
+                        assertEquals(expected, m[x + nx * (y + ny * z)], "reach " + reach + " at " + x + "," + y + "," + z);
+                    }
+                }
+            }
+        }
+    }
+
+    @Test
+    void regionRunsStayWithinTheirRegionAndItsBound() {
+        Random random = new Random(23);
+        int[] dims = {45, 38, 29};
+        short[] data = new short[dims[0] * dims[1] * dims[2]];
+        for (int i = 0; i < data.length; i++) {
+            data[i] = (short) (random.nextInt(50) == 0 ? random.nextInt(65536) : random.nextInt(100));
+        }
+        Volume v = Volume.ofShorts("sparse", dims, new double[] {1, 1, 1}, data);
+        EmptySpace space = EmptySpace.bounds(v, Filter.TRILINEAR);
+        Sampler sampler = Sampler.of(Filter.TRILINEAR, v);
+        int bricksX = space.bricks().bricksX();
+        int bricksY = space.bricks().bricksY();
+        int longRuns = 0;
+        for (int n = 0; n < 3000; n++) {
+            double x = -1 + random.nextDouble() * 46;
+            double y = -1 + random.nextDouble() * 39;
+            double z = -1 + random.nextDouble() * 30;
+            double dx = (random.nextDouble() - 0.5) * (n % 5 == 0 ? 0 : 1);
+            double dy = random.nextDouble() - 0.5;
+            double dz = (random.nextDouble() - 0.5) * (n % 3 == 0 ? 0.01 : 1);
+            long span = space.regionSpan(x, y, z, EmptySpace.reciprocal(dx), EmptySpace.reciprocal(dy), EmptySpace.reciprocal(dz));
+            int centre = EmptySpace.brick(span);
+            int run = Math.min(EmptySpace.run(span), 400);
+            longRuns += run > 16 ? 1 : 0;
+            for (int m = 0; m < run; m++) {
+                double px = x + m * dx;
+                double py = y + m * dy;
+                double pz = z + m * dz;
+                int b = EmptySpace.brick(space.span(px, py, pz, dx, dy, dz));
+                assertTrue(Math.abs(b % bricksX - centre % bricksX) <= EmptySpace.REGION_REACH
+                        && Math.abs(b / bricksX % bricksY - centre / bricksX % bricksY) <= EmptySpace.REGION_REACH
+                        && Math.abs(b / (bricksX * bricksY) - centre / (bricksX * bricksY)) <= EmptySpace.REGION_REACH,
+                        "sample " + m + " of a region run of " + run + " left the region");
+                assertTrue(sampler.sample(px, py, pz) <= space.regionUpper(centre), "sample above its region's bound");
+            }
+        }
+        assertTrue(longRuns > 500, "region runs should reach beyond one brick: " + longRuns);
+    }
+
     /** Whether coordinate c lies within twice the margin of a brick face (a multiple of 8). */
     private static boolean nearFace(double c) {
         return Math.abs(c - 8 * Math.rint(c / 8)) <= 2 * EmptySpace.FACE_MARGIN + 1e-12;

@@ -58,6 +58,27 @@ class MipRayTest {
     }
 
     @Test
+    void skippingRegionsBricksAndCellsGivesTheBruteForceMaximum() {
+        // low noise with sparse bright spots of many heights: the best-first order and every skip get exercised
+        java.util.Random random = new java.util.Random(41);
+        Volume v = RaycastRendererFixtures.shorts(70, 52, 45,
+                (i, j, k) -> random.nextInt(300) == 0 ? 500 + random.nextInt(3500) : random.nextInt(200));
+        RaycastRenderer skipping = new RaycastRenderer(v);
+        RaycastRenderer plain = new RaycastRenderer(v);
+        plain.skipEmptySpace(false);
+        for (int trial = 0; trial < 8; trial++) {
+            Filter f = trial % 4 == 3 ? Filter.NEAREST : Filter.TRILINEAR;
+            View view = new View(random.nextDouble() * 360, random.nextDouble() * 180 - 90, 0, 0.8 + random.nextDouble(), 0, 0);
+            Scene s = scene(Mode.MIP, 48, 40).view(view).interpolation(f).step(0.3 + random.nextDouble()).build();
+            double[] expected = plain.renderColors(s, RenderOptions.full().withThreads(2));
+            double[] actual = skipping.renderColors(s, RenderOptions.full().withThreads(2));
+            for (int i = 0; i < expected.length; i++) {
+                assertEquals(expected[i], actual[i], 0, "trial " + trial + " " + f + " channel " + i);
+            }
+        }
+    }
+
+    @Test
     void mipNeverComputesGradients() {
         Volume v = bytes(6, 6, 6, (i, j, k) -> i * j + k);
         RaycastRenderer r = new RaycastRenderer(v);

@@ -1,0 +1,69 @@
+package volvis.volume;
+
+import java.util.stream.IntStream;
+
+/**
+ * The largest of the eight corner voxels of every trilinear cell: a cell's lower corner runs over
+ * 0 … dim − 2 per axis (0 along an axis of one voxel, whose upper corner is then the same voxel), its upper
+ * corner is the lower one plus one. No trilinear value inside a cell exceeds this, so a maximum search may
+ * skip a cell by reading one number instead of eight. Stored unsigned in 16 bits (8-bit volumes too), two
+ * bytes per cell; built in one parallel pass; obtain it through {@link Volume#cellMaxima()}.
+ */
+public final class CellMaxima {
+    private final short[] maxima;
+    private final int strideY;
+    private final int strideZ;
+
+    private CellMaxima(short[] maxima, int strideY, int strideZ) {
+        this.maxima = maxima;
+        this.strideY = strideY;
+        this.strideZ = strideZ;
+    }
+
+    /** Computes the table for {@code v}: per cell, the max over its four corner columns, then over x and x + 1. */
+    public static CellMaxima compute(Volume v) {
+        int dimX = v.dimX();
+        int dimY = v.dimY();
+        int dimZ = v.dimZ();
+        int nx = Math.max(dimX - 1, 1);
+        int ny = Math.max(dimY - 1, 1);
+        int nz = Math.max(dimZ - 1, 1);
+        short[] maxima = new short[nx * ny * nz];
+        IntStream.range(0, nz).parallel().forEach(z -> {
+            int[] column = new int[dimX]; // per x: the largest of (x, y|y1, z|z1)
+            int z0 = z * dimX * dimY;
+            int z1 = Math.min(z + 1, dimZ - 1) * dimX * dimY;
+            for (int y = 0; y < ny; y++) {
+                int y0 = y * dimX;
+                int y1 = Math.min(y + 1, dimY - 1) * dimX;
+                for (int x = 0; x < dimX; x++) {
+                    column[x] = Math.max(Math.max(v.value(x + y0 + z0), v.value(x + y1 + z0)),
+                            Math.max(v.value(x + y0 + z1), v.value(x + y1 + z1)));
+                }
+                int row = nx * (y + ny * z);
+                for (int x = 0; x < nx; x++) {
+                    maxima[row + x] = (short) Math.max(column[x], column[Math.min(x + 1, dimX - 1)]);
+                }
+            }
+        });
+        return new CellMaxima(maxima, nx, nx * ny);
+    }
+
+    /** The largest corner of the cell whose lower corner is (x0, y0, z0). */
+    public int at(int x0, int y0, int z0) {
+        return maxima[x0 + strideY * y0 + strideZ * z0] & 0xFFFF;
+    }
+
+    /** The table itself, unsigned 16-bit, cell (x0, y0, z0) at x0 + {@link #strideY()}·y0 + {@link #strideZ()}·z0 (read only). */
+    public short[] raw() {
+        return maxima;
+    }
+
+    public int strideY() {
+        return strideY;
+    }
+
+    public int strideZ() {
+        return strideZ;
+    }
+}
