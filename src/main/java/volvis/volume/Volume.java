@@ -229,6 +229,14 @@ public final class Volume {
         return derived.cellMaxima(this);
     }
 
+    /**
+     * The smallest and largest corner of every trilinear cell of an 8-bit volume ({@link CellRanges}), built on
+     * first use and cached; independent of the spacing. Throws for a 16-bit volume.
+     */
+    public CellRanges cellRanges() {
+        return derived.cellRanges(this);
+    }
+
     /** Whether the gradients have been computed already (for tests of laziness and for progress display). */
     public boolean hasGradients() {
         return derived.hasGradients();
@@ -251,14 +259,16 @@ public final class Volume {
         private volatile long[] histogram;
         private volatile GradientVolume gradients;
         private volatile CellMaxima cellMaxima;
+        private volatile CellRanges cellRanges;
         private final BrickMinMax[] bricks = new BrickMinMax[2]; // by padding; guarded by this
 
-        /** A new cache for the same voxels at another spacing: value statistics, bricks and cell maxima carry over, gradients do not. */
+        /** A new cache for the same voxels at another spacing: value statistics, bricks and cell tables carry over, gradients do not. */
         DerivedData forOtherSpacing() {
             DerivedData d = new DerivedData();
             d.range = range;
             d.histogram = histogram;
             d.cellMaxima = cellMaxima;
+            d.cellRanges = cellRanges;
             synchronized (this) {
                 System.arraycopy(bricks, 0, d.bricks, 0, bricks.length);
             }
@@ -309,6 +319,19 @@ public final class Volume {
                 }
             }
             return m;
+        }
+
+        CellRanges cellRanges(Volume v) {
+            CellRanges r = cellRanges;
+            if (r == null) {
+                synchronized (this) {
+                    if (cellRanges == null) {
+                        cellRanges = CellRanges.compute(v);
+                    }
+                    r = cellRanges;
+                }
+            }
+            return r;
         }
 
         GradientVolume gradients(Volume v) {

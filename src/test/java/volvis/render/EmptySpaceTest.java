@@ -260,6 +260,45 @@ class EmptySpaceTest {
     }
 
     @Test
+    void skippingCellsByTheirRangeTableLeavesCompositeUnchanged() {
+        // 8-bit blobs in a dim background: bricks mix transparent and visible cells, which the fused loop
+        // skips by the volume's cell-range table with skipping on and by their eight corners without
+        Random random = new Random(31);
+        int[][] centres = new int[12][];
+        for (int c = 0; c < centres.length; c++) {
+            centres[c] = new int[] {random.nextInt(56), random.nextInt(46), random.nextInt(36), 10 + random.nextInt(20)};
+        }
+        Volume v = RaycastRendererFixtures.bytes(56, 46, 36, (i, j, k) -> {
+            int value = 20 + (i * 7 + j * 3 + k) % 40;
+            for (int[] c : centres) {
+                int d2 = (i - c[0]) * (i - c[0]) + (j - c[1]) * (j - c[1]) + (k - c[2]) * (k - c[2]);
+                if (d2 < c[3] * c[3]) {
+                    value = Math.max(value, 250 - (int) (6 * Math.sqrt(d2)));
+                }
+            }
+            return value;
+        });
+        RaycastRenderer skipping = new RaycastRenderer(v);
+        RaycastRenderer plain = new RaycastRenderer(v);
+        plain.skipEmptySpace(false);
+        for (int trial = 0; trial < 6; trial++) {
+            double edge = 70 + 30 * random.nextDouble();
+            TransferFunction t = tf(point(0, 0, 0, 0, 0), point(edge, 0.5, 0.3, 0.2, 0),
+                    point(edge + 40, 0.9, 0.7, 0.4, 0.2 + 0.4 * random.nextDouble()), point(255, 1, 1, 1, 0.8));
+            Shading shading = trial % 2 == 0 ? Shading.of(ShadingModel.PHONG) : Shading.NONE;
+            Scene s = scene(Mode.COMPOSITE, 48, 40).view(new View(random.nextDouble() * 360, random.nextDouble() * 180 - 90, 0, 1, 0, 0))
+                    .step(0.4 + random.nextDouble()).transferFunction(t).shading(shading).build();
+            double[] expected = plain.renderColors(s, RenderOptions.full().withThreads(2));
+            double[] actual = skipping.renderColors(s, RenderOptions.full().withThreads(2));
+            for (int i = 0; i < expected.length; i++) {
+                // shaded samples in dense bricks read stored gradients in float with skipping on (N·L to ~1e-7,
+                // here up to 2e-7 on a channel); a wrongly skipped sample moves a channel by far more
+                assertEquals(expected[i], actual[i], shading.enabled() ? 1e-6 : 0, "trial " + trial + " channel " + i);
+            }
+        }
+    }
+
+    @Test
     void skippingLeavesEveryModeUnchangedOnARealCt() throws IOException {
         Assumptions.assumeTrue(Files.isRegularFile(CT), "shared datasets absent");
         Volume ct = VolumeIO.read(CT).withSpacing(new double[] {1.40625, 1.40625, 2.5});

@@ -1,0 +1,73 @@
+package volvis.volume;
+
+import java.util.stream.IntStream;
+
+/**
+ * For an 8-bit volume, the smallest and largest of the eight corner voxels of every trilinear cell, packed
+ * as min | max << 8 in one short at the index of the cell's lower corner in the volume's x-fastest layout
+ * (upper corners clamped to the grid, so every voxel has an entry). A classification that is transparent on
+ * a cell's [min, max] is transparent on every trilinear value in it, so a ray may skip the cell by reading
+ * one number instead of eight. Two bytes a voxel; built in one parallel pass; obtain it through
+ * {@link Volume#cellRanges()}.
+ */
+public final class CellRanges {
+    private final short[] ranges;
+
+    private CellRanges(short[] ranges) {
+        this.ranges = ranges;
+    }
+
+    /** Computes the table for the 8-bit volume {@code v}: per cell, its four corner columns, then x and x + 1. */
+    public static CellRanges compute(Volume v) {
+        if (v.rawBytes() == null) {
+            throw new IllegalArgumentException("cell ranges are packed for 8-bit volumes only, not " + v);
+        }
+        int dimX = v.dimX();
+        int dimY = v.dimY();
+        int dimZ = v.dimZ();
+        short[] ranges = new short[dimX * dimY * dimZ];
+        IntStream.range(0, dimZ).parallel().forEach(z -> {
+            int[] low = new int[dimX]; // per x: the smallest and largest of (x, y|y1, z|z1)
+            int[] high = new int[dimX];
+            int z0 = z * dimX * dimY;
+            int z1 = Math.min(z + 1, dimZ - 1) * dimX * dimY;
+            for (int y = 0; y < dimY; y++) {
+                int y0 = y * dimX;
+                int y1 = Math.min(y + 1, dimY - 1) * dimX;
+                for (int x = 0; x < dimX; x++) {
+                    int a = v.value(x + y0 + z0);
+                    int b = v.value(x + y1 + z0);
+                    int c = v.value(x + y0 + z1);
+                    int d = v.value(x + y1 + z1);
+                    low[x] = Math.min(Math.min(a, b), Math.min(c, d));
+                    high[x] = Math.max(Math.max(a, b), Math.max(c, d));
+                }
+                for (int x = 0; x < dimX; x++) {
+                    int next = Math.min(x + 1, dimX - 1);
+                    int min = Math.min(low[x], low[next]);
+                    int max = Math.max(high[x], high[next]);
+                    ranges[x + y0 + z0] = (short) (min | max << 8);
+                }
+            }
+        });
+        return new CellRanges(ranges);
+    }
+
+    /** The packed range of the cell whose lower corner has layout index i: see {@link #min} and {@link #max}. */
+    public int at(int i) {
+        return ranges[i];
+    }
+
+    public static int min(int packed) {
+        return packed & 0xFF;
+    }
+
+    public static int max(int packed) {
+        return (packed >> 8) & 0xFF;
+    }
+
+    /** The table itself (read only), indexed by the lower corner's index in the x-fastest layout. */
+    public short[] raw() {
+        return ranges;
+    }
+}
