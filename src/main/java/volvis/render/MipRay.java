@@ -18,9 +18,14 @@ final class MipRay implements RayFunction {
 
     MipRay(Frame frame) {
         this.space = frame.emptySpace;
-        // with skipping, cells are skipped by their largest corner too (one read; without, the cursor reads the corners)
-        boolean bounded = space != null && frame.sampler.trilinearVoxels() != null;
-        this.sampler = bounded ? frame.sampler.cursor().boundedBy(frame.volume.cellMaxima()) : frame.sampler.cursor();
+        // with skipping, cells are skipped by their largest corner too (one read; without, the cursor reads the
+        // corners): an 8-bit volume's from the cell ranges composite uses as well, a 16-bit one's from its maxima
+        VoxelCursor cursor = frame.sampler.cursor();
+        if (space != null && frame.sampler.trilinearVoxels() != null) {
+            cursor = frame.volume.rawBytes() != null ? cursor.boundedBy(frame.volume.cellRanges())
+                    : cursor.boundedBy(frame.volume.cellMaxima());
+        }
+        this.sampler = cursor;
         this.ceiling = frame.volume.max();
         this.coloring = new ValueColoring(frame);
     }
@@ -41,6 +46,9 @@ final class MipRay implements RayFunction {
      * docs/performance.md round 8.)
      */
     double maximum(double x0, double y0, double z0, double dx, double dy, double dz, int count) {
+        if (count <= 0) {
+            return Double.NEGATIVE_INFINITY; // no sample (the renderer does not trace such rays)
+        }
         if (space == null) {
             return sampler.maximum(x0, y0, z0, dx, dy, dz, 0, count, Double.NEGATIVE_INFINITY);
         }

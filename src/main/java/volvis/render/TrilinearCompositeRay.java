@@ -82,7 +82,7 @@ final class TrilinearCompositeRay implements RayFunction {
     private final int tableShift;
     private final double tableFraction;
     private final TransferTable.VoxelRanges ranges;
-    /** With skipping and 8-bit voxels: every cell's corner range ({@link CellRanges}), else null. */
+    /** With empty-space skipping, 8-bit voxels and the x-fastest layout: every cell's corner range ({@link CellRanges}), else null. */
     private final short[] cellRanges;
 
     private final double bgR;
@@ -175,7 +175,7 @@ final class TrilinearCompositeRay implements RayFunction {
         this.tableOrigin = (long) table.origin() << FRACTION_BITS;
         this.tableFraction = Math.scalb(1.0, -tableShift);
         this.ranges = table.voxelRanges(frame.volume.min(), frame.volume.max());
-        this.cellRanges = skipping && bytes != null && linear ? frame.volume.cellRanges().raw() : null;
+        this.cellRanges = skipping && frame.emptySpace != null && bytes != null && linear ? frame.volume.cellRanges().raw() : null;
         this.bgR = frame.backgroundR;
         this.bgG = frame.backgroundG;
         this.bgB = frame.backgroundB;
@@ -309,7 +309,8 @@ final class TrilinearCompositeRay implements RayFunction {
                         a11 = shorts[i11] & 0xFFFF;
                         b11 = shorts[i11 + 1] & 0xFFFF;
                     }
-                    // many cells may be transparent: skip one whose corner range the table maps to 0
+                    // without the cell-range table (16-bit voxels, or no skipping): skip a cell whose corner range the
+                    // table maps to 0 by its eight corners
                     if (!dense && cellRanges == null && ranges.transparentCell(a00, b00, a10, b10, a01, b01, a11, b11)) {
                         continue;
                     }

@@ -1,6 +1,7 @@
 package volvis.render;
 
 import volvis.volume.CellMaxima;
+import volvis.volume.CellRanges;
 import volvis.volume.Volume;
 
 /**
@@ -52,10 +53,16 @@ final class VoxelCursor {
     private TransferTable.VoxelRanges classifier;
     /** Whether the classifier gives α' = 0 on the cached cell's whole corner range. */
     private boolean cellTransparent;
-    /** For {@link #maximum}: every cell's largest corner ({@link CellMaxima#raw}), or null (then read per cell). */
-    private short[] cellMaxima;
-    private int cellMaximaY;
-    private int cellMaximaZ;
+    /**
+     * For {@link #maximum}: a table with every cell's largest corner, at ix + boundsY·iy + boundsZ·iz as
+     * (entry >> boundsShift) & boundsMask ({@link CellMaxima}, or the max half of {@link CellRanges}), or null
+     * (then the corners are read per cell).
+     */
+    private short[] bounds;
+    private int boundsY;
+    private int boundsZ;
+    private int boundsShift;
+    private int boundsMask;
 
     /** A pass-through cursor (filters without a cached path). */
     VoxelCursor(VoxelSampler shared) {
@@ -102,10 +109,21 @@ final class VoxelCursor {
      * trilinear path (elsewhere it changes nothing). Returns this cursor.
      */
     VoxelCursor boundedBy(CellMaxima maxima) {
+        return bounded(maxima.raw(), maxima.strideY(), maxima.strideZ(), 0, 0xFFFF);
+    }
+
+    /** As {@link #boundedBy(CellMaxima)}, with the largest corners of an 8-bit volume's {@link CellRanges}. */
+    VoxelCursor boundedBy(CellRanges ranges) {
+        return bounded(ranges.raw(), ranges.strideY(), ranges.strideZ(), 8, 0xFF);
+    }
+
+    private VoxelCursor bounded(short[] table, int strideY, int strideZ, int shift, int mask) {
         if (cached) {
-            this.cellMaxima = maxima.raw();
-            this.cellMaximaY = maxima.strideY();
-            this.cellMaximaZ = maxima.strideZ();
+            this.bounds = table;
+            this.boundsY = strideY;
+            this.boundsZ = strideZ;
+            this.boundsShift = shift;
+            this.boundsMask = mask;
         }
         return this;
     }
@@ -151,7 +169,7 @@ final class VoxelCursor {
     /**
      * MIP over samples k = from … to − 1 at (x0, y0, z0) + k·(dx, dy, dz): the largest of {@code max} and
      * their values. A sample whose cell's corners are all ≤ the running maximum is not interpolated: a
-     * trilinear value never exceeds its largest corner (each lerp a + (b − a)·t with t in [0, 1) rounds
+     * trilinear value never exceeds its largest corner (each lerp a + (b − a)·t with t in [0, 1] rounds
      * to a value between a and b), so it could not raise the maximum and the result is identical.
      */
     double maximum(double x0, double y0, double z0, double dx, double dy, double dz, int from, int to, double max) {
@@ -179,7 +197,7 @@ final class VoxelCursor {
             int ix = Math.min((int) x, lastX);
             int iy = Math.min((int) y, lastY);
             int iz = Math.min((int) z, lastZ);
-            if (cellMaxima != null && (cellMaxima[ix + cellMaximaY * iy + cellMaximaZ * iz] & 0xFFFF) <= max) {
+            if (bounds != null && ((bounds[ix + boundsY * iy + boundsZ * iz] >> boundsShift) & boundsMask) <= max) {
                 continue; // the cell's corners are not even read
             }
             if (((ix ^ cellX) | (iy ^ cellY) | (iz ^ cellZ)) != 0) { // one branch, not three

@@ -6,8 +6,9 @@ import java.util.stream.IntStream;
  * The largest of the eight corner voxels of every trilinear cell: a cell's lower corner runs over
  * 0 … dim − 2 per axis (0 along an axis of one voxel, whose upper corner is then the same voxel), its upper
  * corner is the lower one plus one. No trilinear value inside a cell exceeds this, so a maximum search may
- * skip a cell by reading one number instead of eight. Stored unsigned in 16 bits (8-bit volumes too), two
- * bytes per cell; built in one parallel pass; obtain it through {@link Volume#cellMaxima()}.
+ * skip a cell by reading one number instead of eight. Stored unsigned in 16 bits, two bytes per cell (the
+ * renderer's MIP takes an 8-bit volume's maxima from its {@link CellRanges} instead, which composite uses as
+ * well); built in one parallel pass; obtain it through {@link Volume#cellMaxima()}.
  */
 public final class CellMaxima {
     private final short[] maxima;

@@ -12,9 +12,13 @@ import java.util.stream.IntStream;
  */
 public final class CellRanges {
     private final short[] ranges;
+    private final int strideY;
+    private final int strideZ;
 
-    private CellRanges(short[] ranges) {
+    private CellRanges(short[] ranges, int strideY, int strideZ) {
         this.ranges = ranges;
+        this.strideY = strideY;
+        this.strideZ = strideZ;
     }
 
     /** Computes the table for the 8-bit volume {@code v}: per cell, its four corner columns, then x and x + 1. */
@@ -50,7 +54,7 @@ public final class CellRanges {
                 }
             }
         });
-        return new CellRanges(ranges);
+        return new CellRanges(ranges, dimX, dimX * dimY);
     }
 
     /** The packed range of the cell whose lower corner has layout index i: see {@link #min} and {@link #max}. */
@@ -66,8 +70,16 @@ public final class CellRanges {
         return (packed >> 8) & 0xFF;
     }
 
-    /** The table itself (read only), indexed by the lower corner's index in the x-fastest layout. */
+    /** The table itself (read only): cell (x0, y0, z0) at x0 + {@link #strideY()}·y0 + {@link #strideZ()}·z0, the voxel layout. */
     public short[] raw() {
         return ranges;
+    }
+
+    public int strideY() {
+        return strideY;
+    }
+
+    public int strideZ() {
+        return strideZ;
     }
 }

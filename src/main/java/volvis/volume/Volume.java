@@ -192,12 +192,12 @@ public final class Volume {
 
     /** The smallest stored value (computed once). */
     public int min() {
-        return derived.range(this)[0];
+        return derived.voxels.range(this)[0];
     }
 
     /** The largest stored value (computed once). */
     public int max() {
-        return derived.range(this)[1];
+        return derived.voxels.range(this)[1];
     }
 
     /**
@@ -205,7 +205,7 @@ public final class Volume {
      * (length {@code max() + 1}); computed once. Do not modify the returned array.
      */
     public long[] histogram() {
-        return derived.histogram(this);
+        return derived.voxels.histogram(this);
     }
 
     /** The gradient field of this volume in physical units, computed on first use and cached. */
@@ -218,7 +218,7 @@ public final class Volume {
      * first use and cached; independent of the spacing, so volumes made by {@link #withSpacing} share it.
      */
     public BrickMinMax bricks(Filter filter) {
-        return derived.bricks(this, BrickMinMax.padFor(filter));
+        return derived.voxels.bricks(this, BrickMinMax.padFor(filter));
     }
 
     /**
@@ -226,7 +226,7 @@ public final class Volume {
      * the spacing, like the bricks.
      */
     public CellMaxima cellMaxima() {
-        return derived.cellMaxima(this);
+        return derived.voxels.cellMaxima(this);
     }
 
     /**
@@ -234,7 +234,7 @@ public final class Volume {
      * first use and cached; independent of the spacing. Throws for a 16-bit volume.
      */
     public CellRanges cellRanges() {
-        return derived.cellRanges(this);
+        return derived.voxels.cellRanges(this);
     }
 
     /** Whether the gradients have been computed already (for tests of laziness and for progress display). */
@@ -255,25 +255,51 @@ public final class Volume {
 
     /** Lazily computed, cached data derived from one voxel array and spacing; thread-safe. */
     private static final class DerivedData {
+        /** What depends on the voxels alone, shared by every spacing of them. */
+        private final VoxelData voxels;
+        private volatile GradientVolume gradients;
+
+        DerivedData() {
+            this(new VoxelData());
+        }
+
+        private DerivedData(VoxelData voxels) {
+            this.voxels = voxels;
+        }
+
+        /**
+         * A cache for the same voxels at another spacing: it shares their statistics, bricks and cell tables
+         * (whichever volume computes one first, the others see it); the gradients are its own.
+         */
+        DerivedData forOtherSpacing() {
+            return new DerivedData(voxels);
+        }
+
+        GradientVolume gradients(Volume v) {
+            GradientVolume g = gradients;
+            if (g == null) {
+                synchronized (this) {
+                    if (gradients == null) {
+                        gradients = GradientVolume.compute(v);
+                    }
+                    g = gradients;
+                }
+            }
+            return g;
+        }
+
+        boolean hasGradients() {
+            return gradients != null;
+        }
+    }
+
+    /** The cached data that depends on the voxel values alone (not on the spacing); thread-safe. */
+    private static final class VoxelData {
         private volatile int[] range;
         private volatile long[] histogram;
-        private volatile GradientVolume gradients;
         private volatile CellMaxima cellMaxima;
         private volatile CellRanges cellRanges;
         private final BrickMinMax[] bricks = new BrickMinMax[2]; // by padding; guarded by this
-
-        /** A new cache for the same voxels at another spacing: value statistics, bricks and cell tables carry over, gradients do not. */
-        DerivedData forOtherSpacing() {
-            DerivedData d = new DerivedData();
-            d.range = range;
-            d.histogram = histogram;
-            d.cellMaxima = cellMaxima;
-            d.cellRanges = cellRanges;
-            synchronized (this) {
-                System.arraycopy(bricks, 0, d.bricks, 0, bricks.length);
-            }
-            return d;
-        }
 
         synchronized BrickMinMax bricks(Volume v, int pad) {
             if (bricks[pad] == null) {
@@ -332,23 +358,6 @@ public final class Volume {
                 }
             }
             return r;
-        }
-
-        GradientVolume gradients(Volume v) {
-            GradientVolume g = gradients;
-            if (g == null) {
-                synchronized (this) {
-                    if (gradients == null) {
-                        gradients = GradientVolume.compute(v);
-                    }
-                    g = gradients;
-                }
-            }
-            return g;
-        }
-
-        boolean hasGradients() {
-            return gradients != null;
         }
     }
 

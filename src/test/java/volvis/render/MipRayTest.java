@@ -60,20 +60,23 @@ class MipRayTest {
     @Test
     void skippingRegionsBricksAndCellsGivesTheBruteForceMaximum() {
         // low noise with sparse bright spots of many heights: the best-first order and every skip get exercised
+        // (16-bit: cells bounded by the volume's CellMaxima; 8-bit: by the max half of its CellRanges)
         java.util.Random random = new java.util.Random(41);
-        Volume v = RaycastRendererFixtures.shorts(70, 52, 45,
-                (i, j, k) -> random.nextInt(300) == 0 ? 500 + random.nextInt(3500) : random.nextInt(200));
-        RaycastRenderer skipping = new RaycastRenderer(v);
-        RaycastRenderer plain = new RaycastRenderer(v);
-        plain.skipEmptySpace(false);
-        for (int trial = 0; trial < 8; trial++) {
-            Filter f = trial % 4 == 3 ? Filter.NEAREST : Filter.TRILINEAR;
+        Volume wide = RaycastRendererFixtures.shorts(70, 52, 45,
+                (i, j, k) -> random.nextInt(3000) == 0 ? 500 + random.nextInt(3500) : random.nextInt(200));
+        Volume narrow = bytes(70, 52, 45, (i, j, k) -> random.nextInt(300) == 0 ? 60 + random.nextInt(196) : random.nextInt(50));
+        for (int trial = 0; trial < 12; trial++) {
+            Volume v = trial % 2 == 0 ? wide : narrow;
+            RaycastRenderer skipping = new RaycastRenderer(v);
+            RaycastRenderer plain = new RaycastRenderer(v);
+            plain.skipEmptySpace(false);
+            Filter f = trial % 3 == 2 ? Filter.NEAREST : Filter.TRILINEAR;
             View view = new View(random.nextDouble() * 360, random.nextDouble() * 180 - 90, 0, 0.8 + random.nextDouble(), 0, 0);
             Scene s = scene(Mode.MIP, 48, 40).view(view).interpolation(f).step(0.3 + random.nextDouble()).build();
             double[] expected = plain.renderColors(s, RenderOptions.full().withThreads(2));
             double[] actual = skipping.renderColors(s, RenderOptions.full().withThreads(2));
             for (int i = 0; i < expected.length; i++) {
-                assertEquals(expected[i], actual[i], 0, "trial " + trial + " " + f + " channel " + i);
+                assertEquals(expected[i], actual[i], 0, "trial " + trial + " " + v + " " + f + " channel " + i);
             }
         }
     }

@@ -48,5 +48,10 @@ class CellMaximaTest {
         CellMaxima m = v.cellMaxima();
         assertSame(m, v.cellMaxima());
         assertSame(m, v.withSpacing(new double[] {1, 2, 3}).cellMaxima());
+        // the other way round: a spaced copy computes it, the volume it came from sees it
+        Volume w = Volume.ofShorts("s", new int[] {4, 4, 4}, new double[] {1, 1, 1}, new short[64]);
+        Volume spaced = w.withSpacing(new double[] {2, 2, 2});
+        assertSame(spaced.cellMaxima(), w.cellMaxima());
+        assertSame(spaced.bricks(Filter.TRILINEAR), w.bricks(Filter.TRILINEAR));
     }
 }

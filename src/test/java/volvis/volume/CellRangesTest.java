@@ -46,6 +46,8 @@ class CellRangesTest {
     void isForEightBitVolumesAndSharedAcrossSpacings() {
         Volume v = Volume.ofBytes("b", new int[] {3, 3, 3}, new double[] {1, 1, 1}, new byte[27]);
         assertSame(v.cellRanges(), v.withSpacing(new double[] {2, 1, 1}).cellRanges());
+        Volume w = Volume.ofBytes("w", new int[] {3, 3, 3}, new double[] {1, 1, 1}, new byte[27]);
+        assertSame(w.withSpacing(new double[] {1, 3, 1}).cellRanges(), w.cellRanges(), "computed by the spaced copy first");
         Volume s = Volume.ofShorts("s", new int[] {3, 3, 3}, new double[] {1, 1, 1}, new short[27]);
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class, s::cellRanges);
         assertTrue(e.getMessage().contains("8-bit"), e.getMessage());
