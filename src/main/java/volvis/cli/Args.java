@@ -6,6 +6,7 @@ import java.util.HashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
+import java.util.function.Function;
 
 /**
  * The parsed arguments of one command: positionals, options with a value ({@code --threads 4} or
@@ -105,15 +106,9 @@ final class Args {
 
     /** The integer value of {@code option}, {@code fallback} when absent; it must be at least {@code min}. */
     int intValue(String option, int fallback, int min) {
-        String v = values.get(option);
-        if (v == null) {
+        Integer n = parsed(option, Integer::parseInt, "an integer");
+        if (n == null) {
             return fallback;
-        }
-        int n;
-        try {
-            n = Integer.parseInt(v.trim());
-        } catch (NumberFormatException e) {
-            throw new UsageException(option + " must be an integer, got '" + v + "'", usage);
         }
         if (n < min) {
             throw new UsageException(option + " must be at least " + min + ", got " + n, usage);
@@ -123,20 +118,27 @@ final class Args {
 
     /** The number value of {@code option}, {@code fallback} when absent; it must lie in (lo, hi]. */
     double doubleValue(String option, double fallback, double lo, double hi) {
-        String v = values.get(option);
-        if (v == null) {
+        Double x = parsed(option, Double::parseDouble, "a number");
+        if (x == null) {
             return fallback;
         }
-        double x;
-        try {
-            x = Double.parseDouble(v.trim());
-        } catch (NumberFormatException e) {
-            throw new UsageException(option + " must be a number, got '" + v + "'", usage);
-        }
         if (!(x > lo && x <= hi)) {
-            throw new UsageException(option + " must lie in (" + fmt(lo) + ", " + fmt(hi) + "], got " + v.trim(), usage);
+            throw new UsageException(option + " must lie in (" + fmt(lo) + ", " + fmt(hi) + "], got " + values.get(option).trim(), usage);
         }
         return x;
+    }
+
+    /** The value of {@code option} parsed (trimmed), or null when absent; a value that does not parse is a usage error. */
+    private <T> T parsed(String option, Function<String, T> parse, String kind) {
+        String v = values.get(option);
+        if (v == null) {
+            return null;
+        }
+        try {
+            return parse.apply(v.trim());
+        } catch (NumberFormatException e) {
+            throw new UsageException(option + " must be " + kind + ", got '" + v + "'", usage);
+        }
     }
 
     private static String fmt(double x) {

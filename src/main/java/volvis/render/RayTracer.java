@@ -69,9 +69,9 @@ final class RayTracer {
      * Frames of one view all step the same way, so without this the JIT compiles the branches of the box
      * clipping and the brick walk for the other direction signs, for a run that starts outside the volume and
      * for the last brick along an axis as never taken, and the first drag frame that takes one throws the
-     * compiled ray loop away (a frame of 40–200 ms in the middle of a drag). Each priming ray runs through the centre from a little beyond the faces behind to
-     * a little beyond those ahead: a few thousand samples per frame; with the function's {@link RayFunction#primer}
-     * too where it has one of its own.
+     * compiled ray loop away (a frame of 40–200 ms in the middle of a drag). Each priming ray runs through the
+     * centre from a little beyond the faces behind to a little beyond those ahead: a few thousand samples per
+     * frame; with the function's {@link RayFunction#primer} too where it has one of its own.
      */
     void primeEveryDirection(double[] rgb) {
         if (planar) {

@@ -259,6 +259,13 @@ final class TrilinearCompositeRay implements RayFunction {
                 int ix = (int) (x >> POSITION_BITS);
                 int iy = (int) (y >> POSITION_BITS);
                 int iz = (int) (z >> POSITION_BITS);
+                if (!dense && cellRanges != null) {
+                    // a transparent cell is skipped by its corner range, one read: its corners are never loaded
+                    int range = cellRanges[ix + strideY * iy + strideZ * iz];
+                    if (ranges.transparent(CellRanges.min(range), CellRanges.max(range))) {
+                        continue;
+                    }
+                }
                 long fx = (x - ((long) ix << POSITION_BITS) + HALF_WEIGHT) >> (POSITION_BITS - FRACTION_BITS);
                 long fy = (y - ((long) iy << POSITION_BITS) + HALF_WEIGHT) >> (POSITION_BITS - FRACTION_BITS);
                 long fz = (z - ((long) iz << POSITION_BITS) + HALF_WEIGHT) >> (POSITION_BITS - FRACTION_BITS);
@@ -278,13 +285,6 @@ final class TrilinearCompositeRay implements RayFunction {
                     int i10 = i00 + strideY;
                     int i01 = i00 + strideZ;
                     int i11 = i10 + strideZ;
-                    if (!dense && cellRanges != null) {
-                        // a transparent cell is skipped by its corner range, one read instead of eight
-                        int range = cellRanges[i00];
-                        if (ranges.transparent(CellRanges.min(range), CellRanges.max(range))) {
-                            continue;
-                        }
-                    }
                     if (bytes != null) {
                         // x and x + 1 in one little-endian 16-bit read
                         int p00 = (short) PAIR.get(bytes, i00);
@@ -315,13 +315,6 @@ final class TrilinearCompositeRay implements RayFunction {
                         continue;
                     }
                 } else {
-                    if (!dense && cellRanges != null) {
-                        // as above: a transparent cell is skipped before it is loaded
-                        int range = cellRanges[ix + strideY * iy + strideZ * iz];
-                        if (ranges.transparent(CellRanges.min(range), CellRanges.max(range))) {
-                            continue;
-                        }
-                    }
                     // keep the current cell, and skip it when it is transparent
                     if (((ix ^ cellX) | (iy ^ cellY) | (iz ^ cellZ)) != 0) { // one branch, not three
                         load(ix, iy, iz);

@@ -1,7 +1,5 @@
 package volvis.volume;
 
-import java.util.stream.IntStream;
-
 /**
  * The largest of the eight corner voxels of every trilinear cell: a cell's lower corner runs over
  * 0 … dim − 2 per axis (0 along an axis of one voxel, whose upper corner is then the same voxel), its upper
@@ -21,30 +19,17 @@ public final class CellMaxima {
         this.strideZ = strideZ;
     }
 
-    /** Computes the table for {@code v}: per cell, the max over its four corner columns, then over x and x + 1. */
+    /** Computes the table for {@code v} (the corner pass of {@link CellRanges}, maxima only). */
     public static CellMaxima compute(Volume v) {
-        int dimX = v.dimX();
-        int dimY = v.dimY();
-        int dimZ = v.dimZ();
-        int nx = Math.max(dimX - 1, 1);
-        int ny = Math.max(dimY - 1, 1);
-        int nz = Math.max(dimZ - 1, 1);
+        int nx = Math.max(v.dimX() - 1, 1);
+        int ny = Math.max(v.dimY() - 1, 1);
+        int nz = Math.max(v.dimZ() - 1, 1);
         short[] maxima = new short[nx * ny * nz];
-        IntStream.range(0, nz).parallel().forEach(z -> {
-            int[] column = new int[dimX]; // per x: the largest of (x, y|y1, z|z1)
-            int z0 = z * dimX * dimY;
-            int z1 = Math.min(z + 1, dimZ - 1) * dimX * dimY;
-            for (int y = 0; y < ny; y++) {
-                int y0 = y * dimX;
-                int y1 = Math.min(y + 1, dimY - 1) * dimX;
-                for (int x = 0; x < dimX; x++) {
-                    column[x] = Math.max(Math.max(v.value(x + y0 + z0), v.value(x + y1 + z0)),
-                            Math.max(v.value(x + y0 + z1), v.value(x + y1 + z1)));
-                }
-                int row = nx * (y + ny * z);
-                for (int x = 0; x < nx; x++) {
-                    maxima[row + x] = (short) Math.max(column[x], column[Math.min(x + 1, dimX - 1)]);
-                }
+        int last = v.dimX() - 1;
+        CellRanges.cornerColumns(v, ny, nz, false, (y, z, low, high) -> {
+            int row = nx * (y + ny * z);
+            for (int x = 0; x < nx; x++) {
+                maxima[row + x] = (short) Math.max(high[x], high[Math.min(x + 1, last)]);
             }
         });
         return new CellMaxima(maxima, nx, nx * ny);

@@ -21,21 +21,45 @@ public final class CellRanges {
         this.strideZ = strideZ;
     }
 
-    /** Computes the table for the 8-bit volume {@code v}: per cell, its four corner columns, then x and x + 1. */
+    /** Computes the table for the 8-bit volume {@code v}. */
     public static CellRanges compute(Volume v) {
         if (v.rawBytes() == null) {
             throw new IllegalArgumentException("cell ranges are packed for 8-bit volumes only, not " + v);
         }
         int dimX = v.dimX();
         int dimY = v.dimY();
+        short[] ranges = new short[dimX * dimY * v.dimZ()];
+        cornerColumns(v, dimY, v.dimZ(), true, (y, z, low, high) -> {
+            int row = dimX * (y + dimY * z);
+            for (int x = 0; x < dimX; x++) {
+                int next = Math.min(x + 1, dimX - 1);
+                ranges[row + x] = (short) (Math.min(low[x], low[next]) | Math.max(high[x], high[next]) << 8);
+            }
+        });
+        return new CellRanges(ranges, dimX, dimX * dimY);
+    }
+
+    /** One row of cells for {@link #cornerColumns}: per x, the smallest (if asked for) and largest of its four voxels. */
+    interface CornerRow {
+        void accept(int y, int z, int[] low, int[] high);
+    }
+
+    /**
+     * For the cell rows y = 0 … rows − 1 of the slabs z = 0 … slabs − 1 (slabs in parallel), per x = 0 … dimX − 1
+     * the smallest ({@code low}, only with {@code minima}, else null) and largest ({@code high}) of the four
+     * voxels (x, y|y + 1, z|z + 1), clamped to the grid; a cell's eight corners are those of x and x + 1 (the
+     * caller takes that step as it stores the row). The arrays are the row's only until {@code row} returns.
+     */
+    static void cornerColumns(Volume v, int rows, int slabs, boolean minima, CornerRow row) {
+        int dimX = v.dimX();
+        int dimY = v.dimY();
         int dimZ = v.dimZ();
-        short[] ranges = new short[dimX * dimY * dimZ];
-        IntStream.range(0, dimZ).parallel().forEach(z -> {
-            int[] low = new int[dimX]; // per x: the smallest and largest of (x, y|y1, z|z1)
+        IntStream.range(0, slabs).parallel().forEach(z -> {
+            int[] low = minima ? new int[dimX] : null;
             int[] high = new int[dimX];
             int z0 = z * dimX * dimY;
             int z1 = Math.min(z + 1, dimZ - 1) * dimX * dimY;
-            for (int y = 0; y < dimY; y++) {
+            for (int y = 0; y < rows; y++) {
                 int y0 = y * dimX;
                 int y1 = Math.min(y + 1, dimY - 1) * dimX;
                 for (int x = 0; x < dimX; x++) {
@@ -43,18 +67,14 @@ public final class CellRanges {
                     int b = v.value(x + y1 + z0);
                     int c = v.value(x + y0 + z1);
                     int d = v.value(x + y1 + z1);
-                    low[x] = Math.min(Math.min(a, b), Math.min(c, d));
                     high[x] = Math.max(Math.max(a, b), Math.max(c, d));
+                    if (minima) {
+                        low[x] = Math.min(Math.min(a, b), Math.min(c, d));
+                    }
                 }
-                for (int x = 0; x < dimX; x++) {
-                    int next = Math.min(x + 1, dimX - 1);
-                    int min = Math.min(low[x], low[next]);
-                    int max = Math.max(high[x], high[next]);
-                    ranges[x + y0 + z0] = (short) (min | max << 8);
-                }
+                row.accept(y, z, low, high);
             }
         });
-        return new CellRanges(ranges, dimX, dimX * dimY);
     }
 
     /** The packed range of the cell whose lower corner has layout index i: see {@link #min} and {@link #max}. */
