@@ -21,6 +21,17 @@ public final class OnTheFlyGradients implements GradientField {
     private final double invSx;
     private final double invSy;
     private final double invSz;
+    /**
+     * {@link #cellCorners}' difference scales per lower corner and axis, the lower corner's then the upper's
+     * ({@code 2·i}, {@code 2·i + 1}): 1 / (distance · h), computed once here instead of six divisions a cell.
+     */
+    private final double[] scalesX;
+    private final double[] scalesY;
+    private final double[] scalesZ;
+    /** The scales of a cell whose every difference is central (no corner on a border), one per axis. */
+    private final double interiorScaleX;
+    private final double interiorScaleY;
+    private final double interiorScaleZ;
 
     public OnTheFlyGradients(Volume v) {
         this.bytes = v.rawBytes();
@@ -33,6 +44,29 @@ public final class OnTheFlyGradients implements GradientField {
         this.invSx = 1 / v.spacing(0);
         this.invSy = 1 / v.spacing(1);
         this.invSz = 1 / v.spacing(2);
+        this.scalesX = cornerScales(maxX, invSx, 1);
+        this.scalesY = cornerScales(maxY, invSy, strideY);
+        this.scalesZ = cornerScales(maxZ, invSz, strideZ);
+        this.interiorScaleX = invSx / 2;
+        this.interiorScaleY = invSy * strideY / (2 * strideY);
+        this.interiorScaleZ = invSz * strideZ / (2 * strideZ);
+    }
+
+    /**
+     * Per lower corner i0 of a cell along an axis of max + 1 voxels: the scales of its two corners' differences,
+     * written as {@link #interpolate} forms them (the stride in the numerator and in the distance, so the
+     * products round the same way).
+     */
+    private static double[] cornerScales(int max, double inv, int stride) {
+        double[] scales = new double[2 * (max + 1)];
+        for (int i0 = 0; i0 <= max; i0++) {
+            int i1 = Math.min(i0 + 1, max);
+            int a = Math.max(i0 - 1, 0) * stride;
+            int b = Math.min(i1 + 1, max) * stride;
+            scales[2 * i0] = inv * stride / (i1 * stride - a);
+            scales[2 * i0 + 1] = inv * stride / (b - Math.max(i1 - 1, 0) * stride);
+        }
+        return scales;
     }
 
     private int at(int i) {
@@ -104,25 +138,35 @@ public final class OnTheFlyGradients implements GradientField {
      */
     @Override
     public void cellCorners(int x0, int y0, int z0, double[] out) {
+        if ((x0 - 1 | maxX - 2 - x0 | y0 - 1 | maxY - 2 - y0 | z0 - 1 | maxZ - 2 - z0) >= 0) {
+            // every difference central, one scale per axis: the same values without the clamps and table loads
+            int i = x0 + y0 * strideY + z0 * strideZ;
+            if (shorts != null) {
+                interiorCorners(shorts, i, out);
+            } else {
+                interiorCorners(bytes, i, out);
+            }
+            return;
+        }
         int x1 = Math.min(x0 + 1, maxX);
         int y1 = Math.min(y0 + 1, maxY);
         int z1 = Math.min(z0 + 1, maxZ);
         int xa = Math.max(x0 - 1, 0);
         int xb = Math.min(x1 + 1, maxX);
-        double sx0 = invSx / (x1 - xa);
-        double sx1 = invSx / (xb - Math.max(x1 - 1, 0));
+        double sx0 = scalesX[2 * x0];
+        double sx1 = scalesX[2 * x0 + 1];
         int py0 = y0 * strideY;
         int py1 = y1 * strideY;
         int ya = Math.max(y0 - 1, 0) * strideY;
         int yb = Math.min(y1 + 1, maxY) * strideY;
-        double sy0 = invSy * strideY / (py1 - ya);
-        double sy1 = invSy * strideY / (yb - Math.max(y1 - 1, 0) * strideY);
+        double sy0 = scalesY[2 * y0];
+        double sy1 = scalesY[2 * y0 + 1];
         int pz0 = z0 * strideZ;
         int pz1 = z1 * strideZ;
         int za = Math.max(z0 - 1, 0) * strideZ;
         int zb = Math.min(z1 + 1, maxZ) * strideZ;
-        double sz0 = invSz * strideZ / (pz1 - za);
-        double sz1 = invSz * strideZ / (zb - Math.max(z1 - 1, 0) * strideZ);
+        double sz0 = scalesZ[2 * z0];
+        double sz1 = scalesZ[2 * z0 + 1];
         // the cell's own eight voxels, vYZ[x0, x1]
         int r00 = py0 + pz0;
         int r10 = py1 + pz0;
@@ -151,6 +195,75 @@ public final class OnTheFlyGradients implements GradientField {
         edge(out, 18, (a11 - at(x0 + py1 + za)) * sz0, (b11 - at(x1 + py1 + za)) * sz0);
         edge(out, 20, (at(x0 + py0 + zb) - a00) * sz1, (at(x1 + py0 + zb) - b00) * sz1);
         edge(out, 22, (at(x0 + py1 + zb) - a10) * sz1, (at(x1 + py1 + zb) - b10) * sz1);
+    }
+
+    /**
+     * {@link #cellCorners} of a cell with lower corner at index i and every corner's neighbours inside the volume,
+     * for 16-bit voxels: the same differences and products in the same order, with the branches and clamps of
+     * the general case left out (0.7–0.75 of its time a cell in a microbenchmark; the phantom 512³ + Phong frame
+     * 0.93).
+     */
+    private void interiorCorners(short[] v, int i, double[] out) {
+        int sy = strideY;
+        int sz = strideZ;
+        double hx = interiorScaleX;
+        double hy = interiorScaleY;
+        double hz = interiorScaleZ;
+        int r10 = i + sy;
+        int r01 = i + sz;
+        int r11 = r10 + sz;
+        int a00 = v[i] & 0xFFFF;
+        int b00 = v[i + 1] & 0xFFFF;
+        int a10 = v[r10] & 0xFFFF;
+        int b10 = v[r10 + 1] & 0xFFFF;
+        int a01 = v[r01] & 0xFFFF;
+        int b01 = v[r01 + 1] & 0xFFFF;
+        int a11 = v[r11] & 0xFFFF;
+        int b11 = v[r11 + 1] & 0xFFFF;
+        edge(out, 0, (b00 - (v[i - 1] & 0xFFFF)) * hx, ((v[i + 2] & 0xFFFF) - a00) * hx);
+        edge(out, 2, (b10 - (v[r10 - 1] & 0xFFFF)) * hx, ((v[r10 + 2] & 0xFFFF) - a10) * hx);
+        edge(out, 4, (b01 - (v[r01 - 1] & 0xFFFF)) * hx, ((v[r01 + 2] & 0xFFFF) - a01) * hx);
+        edge(out, 6, (b11 - (v[r11 - 1] & 0xFFFF)) * hx, ((v[r11 + 2] & 0xFFFF) - a11) * hx);
+        edge(out, 8, (a10 - (v[i - sy] & 0xFFFF)) * hy, (b10 - (v[i + 1 - sy] & 0xFFFF)) * hy);
+        edge(out, 10, ((v[r10 + sy] & 0xFFFF) - a00) * hy, ((v[r10 + 1 + sy] & 0xFFFF) - b00) * hy);
+        edge(out, 12, (a11 - (v[r01 - sy] & 0xFFFF)) * hy, (b11 - (v[r01 + 1 - sy] & 0xFFFF)) * hy);
+        edge(out, 14, ((v[r11 + sy] & 0xFFFF) - a01) * hy, ((v[r11 + 1 + sy] & 0xFFFF) - b01) * hy);
+        edge(out, 16, (a01 - (v[i - sz] & 0xFFFF)) * hz, (b01 - (v[i + 1 - sz] & 0xFFFF)) * hz);
+        edge(out, 18, (a11 - (v[r10 - sz] & 0xFFFF)) * hz, (b11 - (v[r10 + 1 - sz] & 0xFFFF)) * hz);
+        edge(out, 20, ((v[r01 + sz] & 0xFFFF) - a00) * hz, ((v[r01 + 1 + sz] & 0xFFFF) - b00) * hz);
+        edge(out, 22, ((v[r11 + sz] & 0xFFFF) - a10) * hz, ((v[r11 + 1 + sz] & 0xFFFF) - b10) * hz);
+    }
+
+    /** {@link #interiorCorners(short[], int, double[])} for 8-bit voxels. */
+    private void interiorCorners(byte[] v, int i, double[] out) {
+        int sy = strideY;
+        int sz = strideZ;
+        double hx = interiorScaleX;
+        double hy = interiorScaleY;
+        double hz = interiorScaleZ;
+        int r10 = i + sy;
+        int r01 = i + sz;
+        int r11 = r10 + sz;
+        int a00 = v[i] & 0xFF;
+        int b00 = v[i + 1] & 0xFF;
+        int a10 = v[r10] & 0xFF;
+        int b10 = v[r10 + 1] & 0xFF;
+        int a01 = v[r01] & 0xFF;
+        int b01 = v[r01 + 1] & 0xFF;
+        int a11 = v[r11] & 0xFF;
+        int b11 = v[r11 + 1] & 0xFF;
+        edge(out, 0, (b00 - (v[i - 1] & 0xFF)) * hx, ((v[i + 2] & 0xFF) - a00) * hx);
+        edge(out, 2, (b10 - (v[r10 - 1] & 0xFF)) * hx, ((v[r10 + 2] & 0xFF) - a10) * hx);
+        edge(out, 4, (b01 - (v[r01 - 1] & 0xFF)) * hx, ((v[r01 + 2] & 0xFF) - a01) * hx);
+        edge(out, 6, (b11 - (v[r11 - 1] & 0xFF)) * hx, ((v[r11 + 2] & 0xFF) - a11) * hx);
+        edge(out, 8, (a10 - (v[i - sy] & 0xFF)) * hy, (b10 - (v[i + 1 - sy] & 0xFF)) * hy);
+        edge(out, 10, ((v[r10 + sy] & 0xFF) - a00) * hy, ((v[r10 + 1 + sy] & 0xFF) - b00) * hy);
+        edge(out, 12, (a11 - (v[r01 - sy] & 0xFF)) * hy, (b11 - (v[r01 + 1 - sy] & 0xFF)) * hy);
+        edge(out, 14, ((v[r11 + sy] & 0xFF) - a01) * hy, ((v[r11 + 1 + sy] & 0xFF) - b01) * hy);
+        edge(out, 16, (a01 - (v[i - sz] & 0xFF)) * hz, (b01 - (v[i + 1 - sz] & 0xFF)) * hz);
+        edge(out, 18, (a11 - (v[r10 - sz] & 0xFF)) * hz, (b11 - (v[r10 + 1 - sz] & 0xFF)) * hz);
+        edge(out, 20, ((v[r01 + sz] & 0xFF) - a00) * hz, ((v[r01 + 1 + sz] & 0xFF) - b00) * hz);
+        edge(out, 22, ((v[r11 + sz] & 0xFF) - a10) * hz, ((v[r11 + 1 + sz] & 0xFF) - b10) * hz);
     }
 
     /** One edge of {@link #cellCorners}: the x0 end and the difference lerp forms, b − a. */

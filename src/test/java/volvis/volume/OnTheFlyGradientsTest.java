@@ -48,12 +48,19 @@ class OnTheFlyGradientsTest {
     @Test
     void cellCornersInterpolateToExactlyTheSampleGradient() {
         Random random = new Random(8);
-        for (int[] dims : new int[][] {{9, 6, 7}, {2, 5, 3}, {12, 2, 2}}) {
-            short[] data = new short[dims[0] * dims[1] * dims[2]];
-            for (int i = 0; i < data.length; i++) {
+        // 8- and 16-bit (their interior cells take a path of their own), with and without interior cells
+        for (int[] dims : new int[][] {{9, 6, 7}, {2, 5, 3}, {12, 2, 2}, {-9, 6, 7}}) {
+            boolean eightBit = dims[0] < 0;
+            dims = new int[] {Math.abs(dims[0]), dims[1], dims[2]};
+            int n0 = dims[0] * dims[1] * dims[2];
+            short[] data = new short[n0];
+            byte[] bytes = new byte[n0];
+            for (int i = 0; i < n0; i++) {
                 data[i] = (short) random.nextInt(65536);
+                bytes[i] = (byte) random.nextInt(256);
             }
-            Volume v = Volume.ofShorts("random", dims, new double[] {0.9, 1.3, 2.1}, data);
+            double[] spacing = {0.9, 1.3, 2.1};
+            Volume v = eightBit ? Volume.ofBytes("random", dims, spacing, bytes) : Volume.ofShorts("random", dims, spacing, data);
             GradientField[] fields = {v.gradients(), new OnTheFlyGradients(v)};
             double[] corners = new double[24];
             double[] expected = new double[3];
