@@ -34,6 +34,9 @@ import volvis.volume.GradientVolume;
  *       ({@link GradientField#cellCorners}) and only when a visible sample needs them; the shading is inline
  *       (as a method the JIT would not inline it, and a call per sample spills the loop's registers), and the
  *       {@link Shader.Lit} models are evaluated on locals, not through an array;</li>
+ *   <li>with per-sample (double) gradients and a {@link Shader.Lit} model, each shaded sample is shaded and
+ *       composited when the next one's gradient is ready, in the same order, so that the two samples' chains of
+ *       dependent operations overlap (with a branch-free specular: phantom 512³ + Phong 0.91 of the time);</li>
  *   <li>compositing keeps the transmittance T = 1 − A, T ← T·(1 − α'), one multiplication on the chain from
  *       one sample to the next instead of three operations;</li>
  *   <li>clamping is decided per brick run, and the table lookup and compositing work on locals.</li>
@@ -95,6 +98,11 @@ final class TrilinearCompositeRay implements RayFunction {
     private final Shader shader;
     /** The shader when it is one of the {@link Shader.Lit} models, else null. */
     private final Shader.Lit lit;
+    /**
+     * Whether each shaded sample is composited one shaded sample late (a {@link Shader.Lit} model, gradients
+     * in double only): see {@link #trace}.
+     */
+    private final boolean deferred;
     private final GradientField gradients;
     /** The stored gradients' interleaved components (dense bricks read them directly), or null. */
     private final float[] storedGradients;
@@ -107,6 +115,16 @@ final class TrilinearCompositeRay implements RayFunction {
     private final float lightZ;
     private final Frame frame;
     private final double[] gradientCorners = new double[24];
+    // the shaded sample waiting to be composited (when deferred): its gradient, unshaded colour and α'
+    // (fields, not locals of the loop: as locals they cost the frames that never defer 5 % in register pressure)
+    private boolean pending;
+    private double pendingGx;
+    private double pendingGy;
+    private double pendingGz;
+    private double pendingRed;
+    private double pendingGreen;
+    private double pendingBlue;
+    private double pendingAlpha;
     private final double[] shaded = new double[3];
 
     // the kept cell (shaded samples in mixed bricks, other layouts): lower corner and transparency
@@ -186,6 +204,7 @@ final class TrilinearCompositeRay implements RayFunction {
         this.lit = frame.shader instanceof Shader.Lit l ? l : null;
         this.gradients = frame.gradients;
         this.storedGradients = frame.gradients instanceof GradientVolume v && linear ? v.rawComponents() : null;
+        this.deferred = shading && lit != null && storedGradients == null;
         this.wx = frame.wx;
         this.wy = frame.wy;
         this.wz = frame.wz;
@@ -223,6 +242,7 @@ final class TrilinearCompositeRay implements RayFunction {
         long fdx = Math.round(dx * POSITION_ONE);
         long fdy = Math.round(dy * POSITION_ONE);
         long fdz = Math.round(dz * POSITION_ONE);
+        pending = false;
         int k = 0;
         while (k < count) {
             int end = count;
@@ -393,10 +413,47 @@ final class TrilinearCompositeRay implements RayFunction {
                         double gx = GradientField.interpolateCell(corners, 0, sx, sy, sz);
                         double gy = GradientField.interpolateCell(corners, 1, sx, sy, sz);
                         double gz = GradientField.interpolateCell(corners, 2, sx, sy, sz);
-                        double magnitude = Math.sqrt(gx * gx + gy * gy + gz * gz);
-                        if (magnitude > Frame.SHADING_EPSILON) {
-                            nDotL = Math.min(Math.abs(gx * wx + gy * wy + gz * wz) / magnitude, 1);
+                        if (deferred) {
+                            // shade and composite the previous shaded sample now and keep this one for later: the
+                            // previous one's long chain (square root, division, shading) is then independent of
+                            // the work just done, and the processor overlaps the two (phantom 512³ + Phong 0.97
+                            // of the time alone, 0.91 with the branch-free specular, which alone measured 0.98).
+                            // The order of compositing is the same, so is every value; a ray that stops there
+                            // drops this sample
+                            if (pending) {
+                                double facing = facing(pendingGx, pendingGy, pendingGz);
+                                double cr = pendingRed;
+                                double cg = pendingGreen;
+                                double cb = pendingBlue;
+                                if (facing >= 0) {
+                                    double diffuse = lit.diffuse(facing);
+                                    double specular = lit.specularWithoutBranch(facing);
+                                    cr = cr * diffuse + specular;
+                                    cg = cg * diffuse + specular;
+                                    cb = cb * diffuse + specular;
+                                }
+                                double weight = transmittance * pendingAlpha;
+                                r += weight * cr;
+                                g += weight * cg;
+                                b += weight * cb;
+                                transmittance *= 1 - pendingAlpha;
+                                if (transmittance <= stopTransmittance) {
+                                    pending = false;
+                                    k = count;
+                                    break;
+                                }
+                            }
+                            pending = true;
+                            pendingGx = gx;
+                            pendingGy = gy;
+                            pendingGz = gz;
+                            pendingRed = red;
+                            pendingGreen = green;
+                            pendingBlue = blue;
+                            pendingAlpha = alpha;
+                            continue;
                         }
+                        nDotL = facing(gx, gy, gz);
                     }
                     if (nDotL >= 0) {
                         if (lit != null) {
@@ -430,10 +487,35 @@ final class TrilinearCompositeRay implements RayFunction {
                 }
             }
         }
+        if (pending) {
+            // the ray's last shaded sample, as in the loop
+            double facing = facing(pendingGx, pendingGy, pendingGz);
+            double cr = pendingRed;
+            double cg = pendingGreen;
+            double cb = pendingBlue;
+            if (facing >= 0) {
+                double diffuse = lit.diffuse(facing);
+                double specular = lit.specularWithoutBranch(facing);
+                cr = cr * diffuse + specular;
+                cg = cg * diffuse + specular;
+                cb = cb * diffuse + specular;
+            }
+            double weight = transmittance * pendingAlpha;
+            r += weight * cr;
+            g += weight * cg;
+            b += weight * cb;
+            transmittance *= 1 - pendingAlpha;
+        }
         double rest = transmittance;
         rgb[0] = r + rest * bgR;
         rgb[1] = g + rest * bgG;
         rgb[2] = b + rest * bgB;
+    }
+
+    /** N·L for the gradient (gx, gy, gz), or −1 where |g| ≤ {@link Frame#SHADING_EPSILON} (the sample stays unshaded). */
+    private double facing(double gx, double gy, double gz) {
+        double magnitude = Math.sqrt(gx * gx + gy * gy + gz * gz);
+        return magnitude > Frame.SHADING_EPSILON ? Math.min(Math.abs(gx * wx + gy * wy + gz * wz) / magnitude, 1) : -1;
     }
 
     /**

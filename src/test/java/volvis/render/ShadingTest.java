@@ -76,6 +76,23 @@ class ShadingTest {
     }
 
     @Test
+    void theSpecularWithoutBranchIsTheSameValue() {
+        Random random = new Random(11);
+        // N·L from 0 to 1, R·V = 2(N·L)² − 1 on both sides of 0 (and exactly 0 at N·L = 1/√2)
+        double[] special = {0, 1, Math.sqrt(0.5), Math.nextDown(Math.sqrt(0.5)), Math.nextUp(Math.sqrt(0.5)), 1e-300};
+        for (double shininess : new double[] {1, 2, 7, 10, 64, 1023, 1024, 0.5, 3.7, 2000}) {
+            Shader.Lit[] models = {new Shader.Phong(KA, KD, KS, shininess), new Shader.Blinn(KA, KD, KS, shininess),
+                    new Shader.Schlick(KA, KD, KS, shininess)};
+            for (int n = 0; n < 2000 + special.length; n++) {
+                double nl = n < special.length ? special[n] : random.nextDouble();
+                for (Shader.Lit model : models) {
+                    assertEquals(model.specular(nl), model.specularWithoutBranch(nl), 0, model + " at " + nl);
+                }
+            }
+        }
+    }
+
+    @Test
     void factoryMapsTheSceneModels() {
         Shading s = new Shading(ShadingModel.SCHLICK, 0.1, 0.2, 0.3, 4);
         assertEquals(new Shader.Schlick(0.1, 0.2, 0.3, 4), Shader.of(s));
