@@ -111,9 +111,17 @@ sealed interface Shader permits Shader.None, Shader.Lit, Shader.Gooch {
         return result;
     }
 
+    /** The shininess of a specular power: {@link Shading} validates it; the models rely on it being positive. */
+    private static void requirePositive(double shininess) {
+        if (!(shininess > 0) || !Double.isFinite(shininess)) {
+            throw new IllegalArgumentException("shininess must be finite and > 0, got " + shininess);
+        }
+    }
+
     /**
      * The models that shade as c·(ka + kd·(N·L)) + a white specular term: Phong, Blinn and Schlick. The fused
-     * composite loop evaluates them through {@link #diffuse} and {@link #specular} with the colour in locals.
+     * composite loop evaluates them through {@link #diffuse} and {@link #specular} (or
+     * {@link #specularWithoutBranch}) with the colour in locals.
      */
     sealed interface Lit extends Shader permits Phong, Blinn, Schlick {
         double ka();
@@ -159,8 +167,12 @@ sealed interface Shader permits Shader.None, Shader.Lit, Shader.Gooch {
         }
     }
 
-    /** ka·c + kd·c·(N·L) + ks·max(0, R·V)^n. */
+    /** ka·c + kd·c·(N·L) + ks·max(0, R·V)^n, for a positive shininess n (so that 0^n = 0). */
     record Phong(double ka, double kd, double ks, double shininess) implements Lit {
+        public Phong {
+            requirePositive(shininess);
+        }
+
         @Override
         public double specular(double nDotL) {
             double rDotV = 2 * nDotL * nDotL - 1;
@@ -173,8 +185,12 @@ sealed interface Shader permits Shader.None, Shader.Lit, Shader.Gooch {
         }
     }
 
-    /** ka·c + kd·c·(N·L) + ks·max(0, N·H)^n with H = L. */
+    /** ka·c + kd·c·(N·L) + ks·max(0, N·H)^n with H = L, for a positive shininess n. */
     record Blinn(double ka, double kd, double ks, double shininess) implements Lit {
+        public Blinn {
+            requirePositive(shininess);
+        }
+
         @Override
         public double specular(double nDotL) {
             return nDotL > 0 ? ks * power(nDotL, shininess) : 0;

@@ -7,6 +7,7 @@ import volvis.volume.BrickedVoxels;
 import volvis.volume.CellRanges;
 import volvis.volume.GradientField;
 import volvis.volume.GradientVolume;
+import volvis.volume.OnTheFlyGradients;
 
 /**
  * {@code composite} in its most common form, in one loop: front to back, the trilinear filter over 8- or
@@ -99,8 +100,8 @@ final class TrilinearCompositeRay implements RayFunction {
     /** The shader when it is one of the {@link Shader.Lit} models, else null. */
     private final Shader.Lit lit;
     /**
-     * Whether each shaded sample is composited one shaded sample late (a {@link Shader.Lit} model, gradients
-     * in double only): see {@link #trace}.
+     * Whether each shaded sample is shaded and composited when the next one's gradient is ready (a
+     * {@link Shader.Lit} model and per-sample gradients, {@link OnTheFlyGradients}; see the class comment).
      */
     private final boolean deferred;
     private final GradientField gradients;
@@ -204,7 +205,7 @@ final class TrilinearCompositeRay implements RayFunction {
         this.lit = frame.shader instanceof Shader.Lit l ? l : null;
         this.gradients = frame.gradients;
         this.storedGradients = frame.gradients instanceof GradientVolume v && linear ? v.rawComponents() : null;
-        this.deferred = shading && lit != null && storedGradients == null;
+        this.deferred = shading && lit != null && frame.gradients instanceof OnTheFlyGradients;
         this.wx = frame.wx;
         this.wy = frame.wy;
         this.wz = frame.wz;
@@ -418,26 +419,28 @@ final class TrilinearCompositeRay implements RayFunction {
                             // previous one's long chain (square root, division, shading) is then independent of
                             // the work just done, and the processor overlaps the two (phantom 512³ + Phong 0.97
                             // of the time alone, 0.91 with the branch-free specular, which alone measured 0.98).
-                            // The order of compositing is the same, so is every value; a ray that stops there
-                            // drops this sample
+                            // The order of compositing is the same, so is every value
                             if (pending) {
-                                double facing = facing(pendingGx, pendingGy, pendingGz);
-                                double cr = pendingRed;
-                                double cg = pendingGreen;
-                                double cb = pendingBlue;
-                                if (facing >= 0) {
-                                    double diffuse = lit.diffuse(facing);
-                                    double specular = lit.specularWithoutBranch(facing);
-                                    cr = cr * diffuse + specular;
-                                    cg = cg * diffuse + specular;
-                                    cb = cb * diffuse + specular;
+                                double pendingNDotL = nDotL(pendingGx, pendingGy, pendingGz);
+                                double shadedRed = pendingRed;
+                                double shadedGreen = pendingGreen;
+                                double shadedBlue = pendingBlue;
+                                if (pendingNDotL >= 0) {
+                                    double diffuse = lit.diffuse(pendingNDotL);
+                                    double specular = lit.specularWithoutBranch(pendingNDotL);
+                                    shadedRed = shadedRed * diffuse + specular;
+                                    shadedGreen = shadedGreen * diffuse + specular;
+                                    shadedBlue = shadedBlue * diffuse + specular;
                                 }
                                 double weight = transmittance * pendingAlpha;
-                                r += weight * cr;
-                                g += weight * cg;
-                                b += weight * cb;
+                                r += weight * shadedRed;
+                                g += weight * shadedGreen;
+                                b += weight * shadedBlue;
                                 transmittance *= 1 - pendingAlpha;
                                 if (transmittance <= stopTransmittance) {
+                                    // the ray ends with the previous sample: this one is dropped (testing each
+                                    // sample's T·(1 − α') when it is kept, to stop without reading this one,
+                                    // measured 1.02 slower)
                                     pending = false;
                                     k = count;
                                     break;
@@ -453,7 +456,7 @@ final class TrilinearCompositeRay implements RayFunction {
                             pendingAlpha = alpha;
                             continue;
                         }
-                        nDotL = facing(gx, gy, gz);
+                        nDotL = nDotL(gx, gy, gz);
                     }
                     if (nDotL >= 0) {
                         if (lit != null) {
@@ -488,22 +491,22 @@ final class TrilinearCompositeRay implements RayFunction {
             }
         }
         if (pending) {
-            // the ray's last shaded sample, as in the loop
-            double facing = facing(pendingGx, pendingGy, pendingGz);
-            double cr = pendingRed;
-            double cg = pendingGreen;
-            double cb = pendingBlue;
-            if (facing >= 0) {
-                double diffuse = lit.diffuse(facing);
-                double specular = lit.specularWithoutBranch(facing);
-                cr = cr * diffuse + specular;
-                cg = cg * diffuse + specular;
-                cb = cb * diffuse + specular;
+            // the ray's last shaded sample, as in the loop (a copy: as a method it would need the four sums)
+            double pendingNDotL = nDotL(pendingGx, pendingGy, pendingGz);
+            double shadedRed = pendingRed;
+            double shadedGreen = pendingGreen;
+            double shadedBlue = pendingBlue;
+            if (pendingNDotL >= 0) {
+                double diffuse = lit.diffuse(pendingNDotL);
+                double specular = lit.specularWithoutBranch(pendingNDotL);
+                shadedRed = shadedRed * diffuse + specular;
+                shadedGreen = shadedGreen * diffuse + specular;
+                shadedBlue = shadedBlue * diffuse + specular;
             }
             double weight = transmittance * pendingAlpha;
-            r += weight * cr;
-            g += weight * cg;
-            b += weight * cb;
+            r += weight * shadedRed;
+            g += weight * shadedGreen;
+            b += weight * shadedBlue;
             transmittance *= 1 - pendingAlpha;
         }
         double rest = transmittance;
@@ -513,7 +516,7 @@ final class TrilinearCompositeRay implements RayFunction {
     }
 
     /** N·L for the gradient (gx, gy, gz), or −1 where |g| ≤ {@link Frame#SHADING_EPSILON} (the sample stays unshaded). */
-    private double facing(double gx, double gy, double gz) {
+    private double nDotL(double gx, double gy, double gz) {
         double magnitude = Math.sqrt(gx * gx + gy * gy + gz * gz);
         return magnitude > Frame.SHADING_EPSILON ? Math.min(Math.abs(gx * wx + gy * wy + gz * wz) / magnitude, 1) : -1;
     }

@@ -200,8 +200,9 @@ public final class OnTheFlyGradients implements GradientField {
     /**
      * {@link #cellCorners} of a cell with lower corner at index i and every corner's neighbours inside the volume,
      * for 16-bit voxels: the same differences and products in the same order, with the branches and clamps of
-     * the general case left out (0.7–0.75 of its time a cell in a microbenchmark; the phantom 512³ + Phong frame
-     * 0.93).
+     * the general case left out (0.7–0.75 of its time a cell in a throwaway microbenchmark, 5 M cells along
+     * neighbouring ray paths through the 512³ phantom; the phantom 512³ + Phong frame 0.93, docs/performance.md
+     * round 9).
      */
     private void interiorCorners(short[] v, int i, double[] out) {
         int sy = strideY;
@@ -234,7 +235,10 @@ public final class OnTheFlyGradients implements GradientField {
         edge(out, 22, ((v[r11 + sz] & 0xFFFF) - a10) * hz, ((v[r11 + 1 + sz] & 0xFFFF) - b10) * hz);
     }
 
-    /** {@link #interiorCorners(short[], int, double[])} for 8-bit voxels. */
+    /**
+     * {@link #interiorCorners(short[], int, double[])} for 8-bit voxels: a copy, since one method over both
+     * would test the voxel size at each of its 32 reads (what {@link #at} does in the general case).
+     */
     private void interiorCorners(byte[] v, int i, double[] out) {
         int sy = strideY;
         int sz = strideZ;

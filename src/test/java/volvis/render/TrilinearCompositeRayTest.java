@@ -114,6 +114,31 @@ class TrilinearCompositeRayTest {
         assertTrue(visible > 150, "visible pixels: " + visible);
     }
 
+    @Test
+    void deferredShadingStopsWhereTheGeneralLoopStops() {
+        // opaque noisy tissue: with per-sample gradients every Lit model defers each shaded sample, and every ray
+        // ends early (T ≤ 1/512 after a few dozen samples), so a sample lost, composited twice or after the stop
+        // would show
+        Random random = new Random(3);
+        Volume v = RaycastRendererFixtures.shorts(28, 24, 20, (i, j, k) -> 900 + random.nextInt(400));
+        TransferFunction t = tf(point(0, 0, 0, 0, 0), point(800, 0.9, 0.5, 0.4, 0.3), point(1400, 1, 1, 1, 0.6));
+        int compared = 0;
+        for (ShadingModel model : new ShadingModel[] {ShadingModel.PHONG, ShadingModel.BLINN, ShadingModel.SCHLICK}) {
+            Scene s = scene(Mode.COMPOSITE, 32, 32).view(new View(25, 15, 0, 1, 0, 0)).transferFunction(t)
+                    .shading(Shading.of(model)).step(0.5).build();
+            for (double stop : new double[] {RenderOptions.DEFAULT_EARLY_TERMINATION, 0.9, 1}) {
+                Frame frame = frame(s, RenderOptions.full().withEarlyTermination(stop), v, new OnTheFlyGradients(v), true);
+                compared += compareRays(frame, model + " stop " + stop);
+                // the priming loop defers too
+                TrilinearCompositeRay fused = new TrilinearCompositeRay(frame);
+                RaycastRendererFixtures.compareEveryPixel(frame, new RayTracer(frame, new CompositeRay(frame)),
+                        new RayTracer(frame, fused.primer()),
+                        (expected, actual, where) -> assertEquals(expected, actual, TOLERANCE, "primer " + model + where));
+            }
+        }
+        assertTrue(compared > 2000, "visible rays: " + compared);
+    }
+
     /** Compares both loops on random scenes over {@code v}; returns the number of rays that hit something visible. */
     private int compareOn(Volume v, Random random, int trials, int size) {
         ShadingModel[] models = ShadingModel.values();

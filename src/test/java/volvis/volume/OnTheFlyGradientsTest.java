@@ -48,10 +48,15 @@ class OnTheFlyGradientsTest {
     @Test
     void cellCornersInterpolateToExactlyTheSampleGradient() {
         Random random = new Random(8);
-        // 8- and 16-bit (their interior cells take a path of their own), with and without interior cells
-        for (int[] dims : new int[][] {{9, 6, 7}, {2, 5, 3}, {12, 2, 2}, {-9, 6, 7}}) {
-            boolean eightBit = dims[0] < 0;
-            dims = new int[] {Math.abs(dims[0]), dims[1], dims[2]};
+        // 8- and 16-bit (their interior cells take a path of their own), with and without interior cells; the
+        // last shape's strides (11, 44) at spacing (0.9, 1.3, 2.1) make the y and z scales (1/h)·s / (2s) differ
+        // from a plain (1/h) / 2, which an interior path must not take instead
+        double[][] spacings = {{0.9, 1.3, 2.1}, {1.40625, 1.40625, 2.5}, {0.7, 3.3, 1.1}, {0.9, 1.3, 2.1}};
+        int[][] shapes = {{9, 6, 7}, {2, 5, 3}, {12, 2, 2}, {11, 4, 6}};
+        for (int test = 0; test < 2 * shapes.length; test++) {
+            boolean eightBit = test >= shapes.length;
+            int[] dims = shapes[test % shapes.length];
+            double[] spacing = spacings[test % shapes.length];
             int n0 = dims[0] * dims[1] * dims[2];
             short[] data = new short[n0];
             byte[] bytes = new byte[n0];
@@ -59,7 +64,6 @@ class OnTheFlyGradientsTest {
                 data[i] = (short) random.nextInt(65536);
                 bytes[i] = (byte) random.nextInt(256);
             }
-            double[] spacing = {0.9, 1.3, 2.1};
             Volume v = eightBit ? Volume.ofBytes("random", dims, spacing, bytes) : Volume.ofShorts("random", dims, spacing, data);
             GradientField[] fields = {v.gradients(), new OnTheFlyGradients(v)};
             double[] corners = new double[24];
