@@ -422,16 +422,11 @@ final class TrilinearCompositeRay implements RayFunction {
                             // The order of compositing is the same, so is every value
                             if (pending) {
                                 double pendingNDotL = nDotL(pendingGx, pendingGy, pendingGz);
-                                double shadedRed = pendingRed;
-                                double shadedGreen = pendingGreen;
-                                double shadedBlue = pendingBlue;
-                                if (pendingNDotL >= 0) {
-                                    double diffuse = lit.diffuse(pendingNDotL);
-                                    double specular = lit.specularWithoutBranch(pendingNDotL);
-                                    shadedRed = shadedRed * diffuse + specular;
-                                    shadedGreen = shadedGreen * diffuse + specular;
-                                    shadedBlue = shadedBlue * diffuse + specular;
-                                }
+                                double diffuse = diffuseFactor(pendingNDotL);
+                                double specular = specularTerm(pendingNDotL);
+                                double shadedRed = pendingRed * diffuse + specular;
+                                double shadedGreen = pendingGreen * diffuse + specular;
+                                double shadedBlue = pendingBlue * diffuse + specular;
                                 double weight = transmittance * pendingAlpha;
                                 r += weight * shadedRed;
                                 g += weight * shadedGreen;
@@ -493,16 +488,11 @@ final class TrilinearCompositeRay implements RayFunction {
         if (pending) {
             // the ray's last shaded sample, as in the loop (a copy: as a method it would need the four sums)
             double pendingNDotL = nDotL(pendingGx, pendingGy, pendingGz);
-            double shadedRed = pendingRed;
-            double shadedGreen = pendingGreen;
-            double shadedBlue = pendingBlue;
-            if (pendingNDotL >= 0) {
-                double diffuse = lit.diffuse(pendingNDotL);
-                double specular = lit.specularWithoutBranch(pendingNDotL);
-                shadedRed = shadedRed * diffuse + specular;
-                shadedGreen = shadedGreen * diffuse + specular;
-                shadedBlue = shadedBlue * diffuse + specular;
-            }
+            double diffuse = diffuseFactor(pendingNDotL);
+            double specular = specularTerm(pendingNDotL);
+            double shadedRed = pendingRed * diffuse + specular;
+            double shadedGreen = pendingGreen * diffuse + specular;
+            double shadedBlue = pendingBlue * diffuse + specular;
             double weight = transmittance * pendingAlpha;
             r += weight * shadedRed;
             g += weight * shadedGreen;
@@ -513,6 +503,21 @@ final class TrilinearCompositeRay implements RayFunction {
         rgb[0] = r + rest * bgR;
         rgb[1] = g + rest * bgG;
         rgb[2] = b + rest * bgB;
+    }
+
+    /**
+     * The deferred sample's factor of its unshaded colour: ka + kd·(N·L), or 1 where it stays unshaded (N·L < 0;
+     * c·1 + 0 = c exactly). A method of its own so that the loop's copy and the ray-end copy share one branch
+     * profile: the end's copy alone rarely meets an unshaded sample, and a branch first taken in a late frame
+     * throws the compiled loop away (an unstable_if trap: a 217 ms CT + Phong drag frame).
+     */
+    private double diffuseFactor(double nDotL) {
+        return nDotL >= 0 ? lit.diffuse(nDotL) : 1;
+    }
+
+    /** The deferred sample's white specular term, 0 where it stays unshaded (see {@link #diffuseFactor}). */
+    private double specularTerm(double nDotL) {
+        return nDotL >= 0 ? lit.specularWithoutBranch(nDotL) : 0;
     }
 
     /** N·L for the gradient (gx, gy, gz), or −1 where |g| ≤ {@link Frame#SHADING_EPSILON} (the sample stays unshaded). */
