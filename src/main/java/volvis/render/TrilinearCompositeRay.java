@@ -118,7 +118,6 @@ final class TrilinearCompositeRay implements RayFunction {
     private final double[] gradientCorners = new double[24];
     // the shaded sample waiting to be composited (when deferred): its gradient, unshaded colour and α'
     // (fields, not locals of the loop: as locals they cost the frames that never defer 5 % in register pressure)
-    private boolean pending;
     private double pendingGx;
     private double pendingGy;
     private double pendingGz;
@@ -243,7 +242,7 @@ final class TrilinearCompositeRay implements RayFunction {
         long fdx = Math.round(dx * POSITION_ONE);
         long fdy = Math.round(dy * POSITION_ONE);
         long fdz = Math.round(dz * POSITION_ONE);
-        pending = false;
+        nullPending();
         int k = 0;
         while (k < count) {
             int end = count;
@@ -415,33 +414,21 @@ final class TrilinearCompositeRay implements RayFunction {
                         double gy = GradientField.interpolateCell(corners, 1, sx, sy, sz);
                         double gz = GradientField.interpolateCell(corners, 2, sx, sy, sz);
                         if (deferred) {
-                            // shade and composite the previous shaded sample now and keep this one for later: the
-                            // previous one's long chain (square root, division, shading) is then independent of
-                            // the work just done, and the processor overlaps the two (phantom 512³ + Phong 0.97
-                            // of the time alone, 0.91 with the branch-free specular, which alone measured 0.98).
-                            // The order of compositing is the same, so is every value
-                            if (pending) {
-                                double pendingNDotL = nDotL(pendingGx, pendingGy, pendingGz);
-                                double diffuse = diffuseFactor(pendingNDotL);
-                                double specular = specularTerm(pendingNDotL);
-                                double shadedRed = pendingRed * diffuse + specular;
-                                double shadedGreen = pendingGreen * diffuse + specular;
-                                double shadedBlue = pendingBlue * diffuse + specular;
-                                double weight = transmittance * pendingAlpha;
-                                r += weight * shadedRed;
-                                g += weight * shadedGreen;
-                                b += weight * shadedBlue;
-                                transmittance *= 1 - pendingAlpha;
-                                if (transmittance <= stopTransmittance) {
-                                    // the ray ends with the previous sample: this one is dropped (testing each
-                                    // sample's T·(1 − α') when it is kept, to stop without reading this one,
-                                    // measured 1.02 slower)
-                                    pending = false;
-                                    k = count;
-                                    break;
-                                }
-                            }
-                            pending = true;
+                            // shade the previous shaded sample now and composite it below, in this one's place,
+                            // and keep this one for later: the previous one's long chain (square root, division,
+                            // shading) is then independent of the work just done, and the processor overlaps the
+                            // two (phantom 512³ + Phong 0.97 of the time alone, 0.91 with the branch-free
+                            // specular, which alone measured 0.98). The order of compositing is the same, so is
+                            // every value. The "previous" sample of a ray's first one is a null sample with α' = 0,
+                            // which adds exactly nothing; compositing below shares its tests with the frames that
+                            // do not defer, so a drag's first deferred frames meet no branch their profile lacks
+                            double previousNDotL = nDotL(pendingGx, pendingGy, pendingGz);
+                            double diffuse = diffuseFactor(previousNDotL);
+                            double specular = specularTerm(previousNDotL);
+                            double previousRed = pendingRed * diffuse + specular;
+                            double previousGreen = pendingGreen * diffuse + specular;
+                            double previousBlue = pendingBlue * diffuse + specular;
+                            double previousAlpha = pendingAlpha;
                             pendingGx = gx;
                             pendingGy = gy;
                             pendingGz = gz;
@@ -449,9 +436,13 @@ final class TrilinearCompositeRay implements RayFunction {
                             pendingGreen = green;
                             pendingBlue = blue;
                             pendingAlpha = alpha;
-                            continue;
+                            red = previousRed;
+                            green = previousGreen;
+                            blue = previousBlue;
+                            alpha = previousAlpha;
+                        } else {
+                            nDotL = nDotL(gx, gy, gz);
                         }
-                        nDotL = nDotL(gx, gy, gz);
                     }
                     if (nDotL >= 0) {
                         if (lit != null) {
@@ -480,13 +471,15 @@ final class TrilinearCompositeRay implements RayFunction {
                 b += weight * blue;
                 transmittance *= 1 - alpha;
                 if (transmittance <= stopTransmittance) {
+                    pendingAlpha = 0; // a deferred sample kept beyond the stop is dropped
                     k = count;
                     break;
                 }
             }
         }
-        if (pending) {
-            // the ray's last shaded sample, as in the loop (a copy: as a method it would need the four sums)
+        if (deferred) {
+            // the ray's last shaded sample (null where the ray stopped or shaded nothing), as in the loop (a copy:
+            // as a method it would need the four sums)
             double pendingNDotL = nDotL(pendingGx, pendingGy, pendingGz);
             double diffuse = diffuseFactor(pendingNDotL);
             double specular = specularTerm(pendingNDotL);
@@ -503,6 +496,17 @@ final class TrilinearCompositeRay implements RayFunction {
         rgb[0] = r + rest * bgR;
         rgb[1] = g + rest * bgG;
         rgb[2] = b + rest * bgB;
+    }
+
+    /** No deferred sample yet: a null one (α' = 0, colour 0, gradient 0) that adds exactly nothing. */
+    private void nullPending() {
+        pendingGx = 0;
+        pendingGy = 0;
+        pendingGz = 0;
+        pendingRed = 0;
+        pendingGreen = 0;
+        pendingBlue = 0;
+        pendingAlpha = 0;
     }
 
     /**
