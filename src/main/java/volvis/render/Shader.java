@@ -204,6 +204,10 @@ sealed interface Shader permits Shader.None, Shader.Lit, Shader.Gooch {
 
     /** Phong with Schlick's t / (n − n·t + t) in place of t^n, t = max(0, R·V). */
     record Schlick(double ka, double kd, double ks, double shininess) implements Lit {
+        public Schlick {
+            requirePositive(shininess);
+        }
+
         @Override
         public double specular(double nDotL) {
             double t = Math.max(0, 2 * nDotL * nDotL - 1);

@@ -35,9 +35,10 @@ import volvis.volume.OnTheFlyGradients;
  *       ({@link GradientField#cellCorners}) and only when a visible sample needs them; the shading is inline
  *       (as a method the JIT would not inline it, and a call per sample spills the loop's registers), and the
  *       {@link Shader.Lit} models are evaluated on locals, not through an array;</li>
- *   <li>with per-sample (double) gradients and a {@link Shader.Lit} model, each shaded sample is shaded and
- *       composited when the next one's gradient is ready, in the same order, so that the two samples' chains of
- *       dependent operations overlap (with a branch-free specular: phantom 512³ + Phong 0.91 of the time);</li>
+ *   <li>with gradients computed from the voxels ({@link OnTheFlyGradients}) and a {@link Shader.Lit} model,
+ *       each shaded sample is shaded and composited when the next one's gradient is ready, in the same order,
+ *       so that the two samples' chains of dependent operations overlap (with a branch-free specular: phantom
+ *       512³ + Phong 0.89–0.91 of the time);</li>
  *   <li>compositing keeps the transmittance T = 1 − A, T ← T·(1 − α'), one multiplication on the chain from
  *       one sample to the next instead of three operations;</li>
  *   <li>clamping is decided per brick run, and the table lookup and compositing work on locals.</li>
@@ -117,7 +118,8 @@ final class TrilinearCompositeRay implements RayFunction {
     private final Frame frame;
     private final double[] gradientCorners = new double[24];
     // the shaded sample waiting to be composited (when deferred): its gradient, unshaded colour and α'
-    // (fields, not locals of the loop: as locals they cost the frames that never defer 5 % in register pressure)
+    // (fields, not locals of the loop: as locals they cost the frames that never defer 5 % in register pressure,
+    // measured with this round's first form of the deferral)
     private double pendingGx;
     private double pendingGy;
     private double pendingGz;
@@ -231,7 +233,9 @@ final class TrilinearCompositeRay implements RayFunction {
         double g = 0;
         double b = 0;
         double transmittance = 1;
-        double stopTransmittance = 1 - earlyTermination;
+        // below 1, so that compositing a deferred null sample (T unchanged, 1 at a ray's start) never stops a
+        // ray: a threshold under 2^-54 would round this to 1. Stopping later than SCENE.md allows is always allowed
+        double stopTransmittance = Math.min(1 - earlyTermination, Math.nextDown(1.0));
         double rx = EmptySpace.reciprocal(dx); // for the brick runs, once per ray
         double ry = EmptySpace.reciprocal(dy);
         double rz = EmptySpace.reciprocal(dz);
@@ -382,7 +386,8 @@ final class TrilinearCompositeRay implements RayFunction {
                     double sx = (x - ((long) ix << POSITION_BITS)) * POSITION_UNIT;
                     double sy = (y - ((long) iy << POSITION_BITS)) * POSITION_UNIT;
                     double sz = (z - ((long) iz << POSITION_BITS)) * POSITION_UNIT;
-                    // N·L, or −1 where |g| ≤ SHADING_EPSILON (the sample stays unshaded)
+                    // N·L, or −1 where |g| ≤ SHADING_EPSILON (the sample stays unshaded) and, when deferred,
+                    // where the colour is the previous sample's, shaded already
                     double nDotL = -1;
                     if (dense && storedGradients != null) {
                         // stored gradients, read at every sample like the voxels of a dense brick, and the
@@ -478,8 +483,8 @@ final class TrilinearCompositeRay implements RayFunction {
             }
         }
         if (deferred) {
-            // the ray's last shaded sample (null where the ray stopped or shaded nothing), as in the loop (a copy:
-            // as a method it would need the four sums)
+            // the ray's last shaded sample (with α' = 0 where the ray stopped or shaded nothing), as in the loop
+            // (a copy: as a method it would need the four sums)
             double pendingNDotL = nDotL(pendingGx, pendingGy, pendingGz);
             double diffuse = diffuseFactor(pendingNDotL);
             double specular = specularTerm(pendingNDotL);
@@ -511,9 +516,9 @@ final class TrilinearCompositeRay implements RayFunction {
 
     /**
      * The deferred sample's factor of its unshaded colour: ka + kd·(N·L), or 1 where it stays unshaded (N·L < 0;
-     * c·1 + 0 = c exactly). A method of its own so that the loop's copy and the ray-end copy share one branch
-     * profile: the end's copy alone rarely meets an unshaded sample, and a branch first taken in a late frame
-     * throws the compiled loop away (an unstable_if trap: a 217 ms CT + Phong drag frame).
+     * c·1 + 0 = c exactly). One method for the loop and the ray's end, so that both read one branch profile: a
+     * copy of the branch at the ray's end, which rarely meets an unshaded sample, was first taken in a late
+     * frame and threw the compiled loop away (an unstable_if trap: a 217 ms CT + Phong drag frame).
      */
     private double diffuseFactor(double nDotL) {
         return nDotL >= 0 ? lit.diffuse(nDotL) : 1;

@@ -116,9 +116,10 @@ class TrilinearCompositeRayTest {
 
     @Test
     void deferredShadingStopsWhereTheGeneralLoopStops() {
-        // opaque noisy tissue: with per-sample gradients every Lit model defers each shaded sample, and every ray
-        // ends early (T ≤ 1/512 after a few dozen samples), so a sample lost, composited twice or after the stop
-        // would show
+        // opaque noisy tissue: with per-sample gradients every Lit model defers each shaded sample; at the default
+        // stop and at 0.9 the rays end early (T ≤ 1/512 after a few dozen samples), without early termination
+        // (1) they run out of samples, so a sample lost, composited twice or after the stop would show; a
+        // threshold under 2^-54 (1 − it rounds to 1) must not let the null sample before a ray's first stop it
         Random random = new Random(3);
         Volume v = RaycastRendererFixtures.shorts(28, 24, 20, (i, j, k) -> 900 + random.nextInt(400));
         TransferFunction t = tf(point(0, 0, 0, 0, 0), point(800, 0.9, 0.5, 0.4, 0.3), point(1400, 1, 1, 1, 0.6));
@@ -126,7 +127,7 @@ class TrilinearCompositeRayTest {
         for (ShadingModel model : new ShadingModel[] {ShadingModel.PHONG, ShadingModel.BLINN, ShadingModel.SCHLICK}) {
             Scene s = scene(Mode.COMPOSITE, 32, 32).view(new View(25, 15, 0, 1, 0, 0)).transferFunction(t)
                     .shading(Shading.of(model)).step(0.5).build();
-            for (double stop : new double[] {RenderOptions.DEFAULT_EARLY_TERMINATION, 0.9, 1}) {
+            for (double stop : new double[] {RenderOptions.DEFAULT_EARLY_TERMINATION, 0.9, 1, 0x1p-60}) {
                 Frame frame = frame(s, RenderOptions.full().withEarlyTermination(stop), v, new OnTheFlyGradients(v), true);
                 compared += compareRays(frame, model + " stop " + stop);
                 // the priming loop defers too
