@@ -146,8 +146,17 @@ public final class OnTheFlyGradients implements GradientField {
             } else {
                 interiorCorners(bytes, i, out);
             }
-            return;
+        } else {
+            borderCorners(x0, y0, z0, out);
         }
+    }
+
+    /**
+     * {@link #cellCorners} of a cell with a corner on a border: clamped neighbours, scales from the tables. A
+     * method of its own, so that cellCorners is small enough for the JIT to inline into the ray loop, which then
+     * calls the interior path directly (one call a cell instead of two).
+     */
+    private void borderCorners(int x0, int y0, int z0, double[] out) {
         int x1 = Math.min(x0 + 1, maxX);
         int y1 = Math.min(y0 + 1, maxY);
         int z1 = Math.min(z0 + 1, maxZ);
