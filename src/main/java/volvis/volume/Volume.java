@@ -1,7 +1,9 @@
 package volvis.volume;
 
 import java.util.Arrays;
+import java.util.List;
 import java.util.Objects;
+import java.util.function.Function;
 
 /**
  * A regular 3-D grid of unsigned 8- or 16-bit voxels with a physical voxel size.
@@ -257,7 +259,7 @@ public final class Volume {
     private static final class DerivedData {
         /** What depends on the voxels alone, shared by every spacing of them. */
         private final VoxelData voxels;
-        private volatile GradientVolume gradients;
+        private final Lazy<GradientVolume> gradients = new Lazy<>();
 
         DerivedData() {
             this(new VoxelData());
@@ -276,88 +278,66 @@ public final class Volume {
         }
 
         GradientVolume gradients(Volume v) {
-            GradientVolume g = gradients;
-            if (g == null) {
-                synchronized (this) {
-                    if (gradients == null) {
-                        gradients = GradientVolume.compute(v);
-                    }
-                    g = gradients;
-                }
-            }
-            return g;
+            return gradients.get(v, GradientVolume::compute);
         }
 
         boolean hasGradients() {
-            return gradients != null;
+            return gradients.isComputed();
         }
     }
 
     /** The cached data that depends on the voxel values alone (not on the spacing); thread-safe. */
     private static final class VoxelData {
-        private volatile int[] range;
-        private volatile long[] histogram;
-        private volatile CellMaxima cellMaxima;
-        private volatile CellRanges cellRanges;
-        private final BrickMinMax[] bricks = new BrickMinMax[2]; // by padding; guarded by this
+        private final Lazy<int[]> range = new Lazy<>();
+        private final Lazy<long[]> histogram = new Lazy<>();
+        private final Lazy<CellMaxima> cellMaxima = new Lazy<>();
+        private final Lazy<CellRanges> cellRanges = new Lazy<>();
+        /** By padding (0 or 1). */
+        private final List<Lazy<BrickMinMax>> bricks = List.of(new Lazy<>(), new Lazy<>());
 
-        synchronized BrickMinMax bricks(Volume v, int pad) {
-            if (bricks[pad] == null) {
-                bricks[pad] = BrickMinMax.compute(v, pad);
-            }
-            return bricks[pad];
+        BrickMinMax bricks(Volume v, int pad) {
+            return bricks.get(pad).get(v, w -> BrickMinMax.compute(w, pad));
         }
 
         int[] range(Volume v) {
-            int[] r = range;
-            if (r == null) {
-                synchronized (this) {
-                    if (range == null) {
-                        range = computeRange(v);
-                    }
-                    r = range;
-                }
-            }
-            return r;
+            return range.get(v, Volume::computeRange);
         }
 
         long[] histogram(Volume v) {
-            long[] h = histogram;
-            if (h == null) {
-                synchronized (this) {
-                    if (histogram == null) {
-                        histogram = computeHistogram(v, range(v)[1]);
-                    }
-                    h = histogram;
-                }
-            }
-            return h;
+            return histogram.get(v, Volume::computeHistogram);
         }
 
         CellMaxima cellMaxima(Volume v) {
-            CellMaxima m = cellMaxima;
-            if (m == null) {
-                synchronized (this) {
-                    if (cellMaxima == null) {
-                        cellMaxima = CellMaxima.compute(v);
-                    }
-                    m = cellMaxima;
-                }
-            }
-            return m;
+            return cellMaxima.get(v, CellMaxima::compute);
         }
 
         CellRanges cellRanges(Volume v) {
-            CellRanges r = cellRanges;
-            if (r == null) {
+            return cellRanges.get(v, CellRanges::compute);
+        }
+    }
+
+    /**
+     * A value computed from a volume on first use, once, by the first thread that asks (the others wait for it,
+     * each value under its own lock, so one slow table does not hold up another); thread-safe.
+     */
+    private static final class Lazy<T> {
+        private volatile T value;
+
+        T get(Volume v, Function<Volume, T> compute) {
+            T t = value;
+            if (t == null) {
                 synchronized (this) {
-                    if (cellRanges == null) {
-                        cellRanges = CellRanges.compute(v);
+                    if (value == null) {
+                        value = compute.apply(v);
                     }
-                    r = cellRanges;
+                    t = value;
                 }
             }
-            return r;
+            return t;
+        }
+
+        boolean isComputed() {
+            return value != null;
         }
     }
 
@@ -377,7 +357,8 @@ public final class Volume {
         return new int[] {min, max};
     }
 
-    private static long[] computeHistogram(Volume v, int max) {
+    private static long[] computeHistogram(Volume v) {
+        int max = v.max();
         long[] h = new long[max + 1];
         int n = v.voxelCount();
         for (int i = 0; i < n; i++) {
