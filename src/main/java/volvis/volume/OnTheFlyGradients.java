@@ -138,21 +138,19 @@ public final class OnTheFlyGradients implements GradientField {
      */
     @Override
     public void cellCorners(int x0, int y0, int z0, double[] out) {
-        if ((x0 - 1 | maxX - 2 - x0 | y0 - 1 | maxY - 2 - y0 | z0 - 1 | maxZ - 2 - z0) >= 0) {
-            // every difference central, one scale per axis: the same values without the clamps and table loads
-            int i = x0 + y0 * strideY + z0 * strideZ;
-            if (shorts != null) {
-                interiorCorners(shorts, i, out);
-            } else {
-                interiorCorners(bytes, i, out);
-            }
+        if (shorts != null && (x0 - 1 | maxX - 2 - x0 | y0 - 1 | maxY - 2 - y0 | z0 - 1 | maxZ - 2 - z0) >= 0) {
+            // a 16-bit cell whose differences are all central, one scale per axis: the same values without the
+            // clamps, table loads and voxel-size tests (an 8-bit copy of this path measured no faster: the CT +
+            // Phong 4×4 drag frames, whose gradients are per sample, 13–16 ms either way)
+            interiorCorners(shorts, x0 + y0 * strideY + z0 * strideZ, out);
         } else {
             borderCorners(x0, y0, z0, out);
         }
     }
 
     /**
-     * {@link #cellCorners} of a cell with a corner on a border: clamped neighbours, scales from the tables. A
+     * {@link #cellCorners} of a cell with a corner on a border, or of any 8-bit cell: clamped neighbours, scales
+     * from the tables. A
      * method of its own, so that cellCorners is small enough for the JIT to inline into the ray loop, which then
      * calls the interior path directly (one call a cell instead of two).
      */
@@ -242,41 +240,6 @@ public final class OnTheFlyGradients implements GradientField {
         edge(out, 18, (a11 - (v[r10 - sz] & 0xFFFF)) * hz, (b11 - (v[r10 + 1 - sz] & 0xFFFF)) * hz);
         edge(out, 20, ((v[r01 + sz] & 0xFFFF) - a00) * hz, ((v[r01 + 1 + sz] & 0xFFFF) - b00) * hz);
         edge(out, 22, ((v[r11 + sz] & 0xFFFF) - a10) * hz, ((v[r11 + 1 + sz] & 0xFFFF) - b10) * hz);
-    }
-
-    /**
-     * {@link #interiorCorners(short[], int, double[])} for 8-bit voxels: a copy, since one method over both
-     * would test the voxel size at each of its 32 reads (what {@link #at} does in the general case).
-     */
-    private void interiorCorners(byte[] v, int i, double[] out) {
-        int sy = strideY;
-        int sz = strideZ;
-        double hx = interiorScaleX;
-        double hy = interiorScaleY;
-        double hz = interiorScaleZ;
-        int r10 = i + sy;
-        int r01 = i + sz;
-        int r11 = r10 + sz;
-        int a00 = v[i] & 0xFF;
-        int b00 = v[i + 1] & 0xFF;
-        int a10 = v[r10] & 0xFF;
-        int b10 = v[r10 + 1] & 0xFF;
-        int a01 = v[r01] & 0xFF;
-        int b01 = v[r01 + 1] & 0xFF;
-        int a11 = v[r11] & 0xFF;
-        int b11 = v[r11 + 1] & 0xFF;
-        edge(out, 0, (b00 - (v[i - 1] & 0xFF)) * hx, ((v[i + 2] & 0xFF) - a00) * hx);
-        edge(out, 2, (b10 - (v[r10 - 1] & 0xFF)) * hx, ((v[r10 + 2] & 0xFF) - a10) * hx);
-        edge(out, 4, (b01 - (v[r01 - 1] & 0xFF)) * hx, ((v[r01 + 2] & 0xFF) - a01) * hx);
-        edge(out, 6, (b11 - (v[r11 - 1] & 0xFF)) * hx, ((v[r11 + 2] & 0xFF) - a11) * hx);
-        edge(out, 8, (a10 - (v[i - sy] & 0xFF)) * hy, (b10 - (v[i + 1 - sy] & 0xFF)) * hy);
-        edge(out, 10, ((v[r10 + sy] & 0xFF) - a00) * hy, ((v[r10 + 1 + sy] & 0xFF) - b00) * hy);
-        edge(out, 12, (a11 - (v[r01 - sy] & 0xFF)) * hy, (b11 - (v[r01 + 1 - sy] & 0xFF)) * hy);
-        edge(out, 14, ((v[r11 + sy] & 0xFF) - a01) * hy, ((v[r11 + 1 + sy] & 0xFF) - b01) * hy);
-        edge(out, 16, (a01 - (v[i - sz] & 0xFF)) * hz, (b01 - (v[i + 1 - sz] & 0xFF)) * hz);
-        edge(out, 18, (a11 - (v[r10 - sz] & 0xFF)) * hz, (b11 - (v[r10 + 1 - sz] & 0xFF)) * hz);
-        edge(out, 20, ((v[r01 + sz] & 0xFF) - a00) * hz, ((v[r01 + 1 + sz] & 0xFF) - b00) * hz);
-        edge(out, 22, ((v[r11 + sz] & 0xFF) - a10) * hz, ((v[r11 + 1 + sz] & 0xFF) - b10) * hz);
     }
 
     /** One edge of {@link #cellCorners}: the x0 end and the difference lerp forms, b − a. */

@@ -48,7 +48,7 @@ class OnTheFlyGradientsTest {
     @Test
     void cellCornersInterpolateToExactlyTheSampleGradient() {
         Random random = new Random(8);
-        // 8- and 16-bit (their interior cells take a path of their own), with and without interior cells; the
+        // 8- and 16-bit (16-bit interior cells take a path of their own), with and without interior cells; the
         // last shape's strides (11, 44) at spacing (0.9, 1.3, 2.1) make the y and z scales (1/h)·s / (2s) differ
         // from a plain (1/h) / 2, which an interior path must not take instead
         double[][] spacings = {{0.9, 1.3, 2.1}, {1.40625, 1.40625, 2.5}, {0.7, 3.3, 1.1}, {0.9, 1.3, 2.1}};
