@@ -111,13 +111,6 @@ sealed interface Shader permits Shader.None, Shader.Lit, Shader.Gooch {
         return result;
     }
 
-    /** The shininess of a specular power: {@link Shading} validates it; the models rely on it being positive. */
-    private static void requirePositive(double shininess) {
-        if (!(shininess > 0) || !Double.isFinite(shininess)) {
-            throw new IllegalArgumentException("shininess must be finite and > 0, got " + shininess);
-        }
-    }
-
     /**
      * The models that shade as c·(ka + kd·(N·L)) + a white specular term: Phong, Blinn and Schlick. The fused
      * composite loop evaluates them through {@link #diffuse} and {@link #specular} (or
@@ -170,7 +163,7 @@ sealed interface Shader permits Shader.None, Shader.Lit, Shader.Gooch {
     /** ka·c + kd·c·(N·L) + ks·max(0, R·V)^n, for a positive shininess n (so that 0^n = 0). */
     record Phong(double ka, double kd, double ks, double shininess) implements Lit {
         public Phong {
-            requirePositive(shininess);
+            Shading.requireShininess(shininess);
         }
 
         @Override
@@ -188,7 +181,7 @@ sealed interface Shader permits Shader.None, Shader.Lit, Shader.Gooch {
     /** ka·c + kd·c·(N·L) + ks·max(0, N·H)^n with H = L, for a positive shininess n. */
     record Blinn(double ka, double kd, double ks, double shininess) implements Lit {
         public Blinn {
-            requirePositive(shininess);
+            Shading.requireShininess(shininess);
         }
 
         @Override
@@ -205,7 +198,7 @@ sealed interface Shader permits Shader.None, Shader.Lit, Shader.Gooch {
     /** Phong with Schlick's t / (n − n·t + t) in place of t^n, t = max(0, R·V). */
     record Schlick(double ka, double kd, double ks, double shininess) implements Lit {
         public Schlick {
-            requirePositive(shininess);
+            Shading.requireShininess(shininess);
         }
 
         @Override

@@ -13,6 +13,11 @@ public record Shading(ShadingModel model, double ka, double kd, double ks, doubl
                 throw new IllegalArgumentException("ka, kd and ks must be finite and >= 0");
             }
         }
+        requireShininess(shininess);
+    }
+
+    /** A specular exponent must be finite and positive (the shading models rely on 0^n = 0). */
+    static void requireShininess(double shininess) {
         if (!(shininess > 0) || !Double.isFinite(shininess)) {
             throw new IllegalArgumentException("shininess must be finite and > 0, got " + shininess);
         }

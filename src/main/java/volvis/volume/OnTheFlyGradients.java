@@ -22,8 +22,8 @@ public final class OnTheFlyGradients implements GradientField {
     private final double invSy;
     private final double invSz;
     /**
-     * {@link #cellCorners}' difference scales per lower corner and axis, the lower corner's then the upper's
-     * ({@code 2·i}, {@code 2·i + 1}): 1 / (distance · h), computed once here instead of six divisions a cell.
+     * The difference scales per lower corner and axis, the lower corner's then the upper's ({@code 2·i},
+     * {@code 2·i + 1}): 1 / (distance · h), computed once here instead of six divisions a cell or sample.
      */
     private final double[] scalesX;
     private final double[] scalesY;
@@ -53,9 +53,9 @@ public final class OnTheFlyGradients implements GradientField {
     }
 
     /**
-     * Per lower corner i0 of a cell along an axis of max + 1 voxels: the scales of its two corners' differences,
-     * written as {@link #interpolate} forms them (the stride in the numerator and in the distance, so the
-     * products round the same way).
+     * Per lower corner i0 of a cell along an axis of max + 1 voxels: the scales of its two corners' differences
+     * (the stride in the numerator and in the distance, as the interior scales are formed too, so that
+     * {@link #cellCorners}' two paths round the same way).
      */
     private static double[] cornerScales(int max, double inv, int stride) {
         double[] scales = new double[2 * (max + 1)];
@@ -88,25 +88,25 @@ public final class OnTheFlyGradients implements GradientField {
         int x1 = Math.min(x0 + 1, maxX);
         int y1 = Math.min(y0 + 1, maxY);
         int z1 = Math.min(z0 + 1, maxZ);
-        // per axis and corner: the neighbours' offsets and 1 / (their distance · h)
+        // per axis and corner: the neighbours' offsets and 1 / (their distance · h), from the scale tables
         int ax0 = Math.max(x0 - 1, 0);
         int bx0 = Math.min(x0 + 1, maxX);
         int ax1 = Math.max(x1 - 1, 0);
         int bx1 = Math.min(x1 + 1, maxX);
-        double sx0 = invSx / (bx0 - ax0);
-        double sx1 = invSx / (bx1 - ax1);
+        double sx0 = scalesX[2 * x0];
+        double sx1 = scalesX[2 * x0 + 1];
         int ay0 = Math.max(y0 - 1, 0) * strideY;
         int by0 = Math.min(y0 + 1, maxY) * strideY;
         int ay1 = Math.max(y1 - 1, 0) * strideY;
         int by1 = Math.min(y1 + 1, maxY) * strideY;
-        double sy0 = invSy * strideY / (by0 - ay0);
-        double sy1 = invSy * strideY / (by1 - ay1);
+        double sy0 = scalesY[2 * y0];
+        double sy1 = scalesY[2 * y0 + 1];
         int az0 = Math.max(z0 - 1, 0) * strideZ;
         int bz0 = Math.min(z0 + 1, maxZ) * strideZ;
         int az1 = Math.max(z1 - 1, 0) * strideZ;
         int bz1 = Math.min(z1 + 1, maxZ) * strideZ;
-        double sz0 = invSz * strideZ / (bz0 - az0);
-        double sz1 = invSz * strideZ / (bz1 - az1);
+        double sz0 = scalesZ[2 * z0];
+        double sz1 = scalesZ[2 * z0 + 1];
         int py0 = y0 * strideY;
         int py1 = y1 * strideY;
         int pz0 = z0 * strideZ;
