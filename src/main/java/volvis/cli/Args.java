@@ -7,6 +7,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.Set;
 import java.util.function.Function;
+import volvis.volume.UserText;
 
 /**
  * The parsed arguments of one command: positionals, options with a value ({@code --threads 4} or
@@ -118,7 +119,7 @@ final class Args {
 
     /** The number value of {@code option}, {@code fallback} when absent; it must lie in (lo, hi]. */
     double doubleValue(String option, double fallback, double lo, double hi) {
-        Double x = parsed(option, Double::parseDouble, "a number");
+        Double x = parsed(option, Args::decimal, "a number in (" + fmt(lo) + ", " + fmt(hi) + "]");
         if (x == null) {
             return fallback;
         }
@@ -137,8 +138,17 @@ final class Args {
         try {
             return parse.apply(v.trim());
         } catch (NumberFormatException e) {
-            throw new UsageException(option + " must be " + kind + ", got '" + v + "'", usage);
+            throw new UsageException(option + " must be " + kind + ", got " + UserText.quote(v), usage);
         }
+    }
+
+    /** A plain finite decimal, as the volume readers take them (no hex floats, NaN or Infinity). */
+    private static double decimal(String text) {
+        double d = UserText.parseDecimal(text);
+        if (Double.isNaN(d)) {
+            throw new NumberFormatException(text);
+        }
+        return d;
     }
 
     private static String fmt(double x) {

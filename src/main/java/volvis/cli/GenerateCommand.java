@@ -2,12 +2,16 @@ package volvis.cli;
 
 import java.io.IOException;
 import java.io.PrintStream;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
+import volvis.volume.MemoryCheck;
 import volvis.volume.Phantoms;
+import volvis.volume.UserText;
 import volvis.volume.Volume;
 import volvis.volume.VolumeIO;
 
@@ -30,15 +34,23 @@ final class GenerateCommand implements Command {
         Args args = Args.parse(tokens, Set.of("--size", "--output"), Set.of(), Map.of("-o", "--output"), USAGE);
         String kind = args.onlyPositional("KIND");
         if (!Phantoms.kinds().contains(kind)) {
-            throw args.problem("unknown kind '" + kind + "' (expected one of " + String.join(", ", Phantoms.kinds()) + ")");
+            throw args.problem("unknown kind " + UserText.quote(kind) + " (expected one of " + String.join(", ", Phantoms.kinds()) + ")");
         }
         if (!args.has("--size")) {
             throw args.problem("missing --size");
         }
         int[] dims = sizeValue(args);
         Path output = Path.of(args.required("--output"));
-        if (!output.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".fld")) {
+        Path name = output.getFileName();
+        if (name == null || !name.toString().toLowerCase(Locale.ROOT).endsWith(".fld")) {
             throw args.problem("generate writes AVS field files: the output name must end in .fld, got " + output);
+        }
+        if (Files.isDirectory(output)) {
+            throw args.problem("the output " + output + " is a folder, not a file name");
+        }
+        Path folder = output.toAbsolutePath().getParent();
+        if (folder != null && !Files.isDirectory(folder)) {
+            throw new NoSuchFileException(folder.toString(), null, "the output folder does not exist");
         }
         Volume volume = Phantoms.create(kind, dims[0], dims[1], dims[2]);
         VolumeIO.writeFld(volume, output);
@@ -59,8 +71,19 @@ final class GenerateCommand implements Command {
         }
         for (int d : dims) {
             if (d < 2) {
-                throw args.problem("--size sides must be at least 2, got '" + v + "'");
+                throw args.problem("--size sides must be at least 2, got " + UserText.quote(v));
             }
+        }
+        long voxels;
+        try {
+            voxels = Volume.voxelCount(dims);
+        } catch (IllegalArgumentException e) {
+            throw args.problem("--size " + v.trim() + ": " + e.getMessage());
+        }
+        long bytes = 2 * voxels; // at most 16 bits a voxel
+        if (!MemoryCheck.fits(bytes)) {
+            throw args.problem("--size " + v.trim() + " is too large for this Java heap: its voxels "
+                    + MemoryCheck.shortfall(bytes));
         }
         return dims;
     }

@@ -40,7 +40,7 @@ final class InfoCommand implements Command {
     public int run(List<String> tokens, PrintStream out, PrintStream err) throws IOException {
         Args args = Args.parse(tokens, RAW_OPTIONS, Set.of("--json", "--single-channel"), Map.of(), USAGE);
         Path file = Path.of(args.onlyPositional("FILE"));
-        RawLayout layout = rawLayout(args);
+        RawLayout layout = rawLayout(args, file);
         Command.requireFile(file, "the volume to inspect");
         Volume volume;
         try {
@@ -48,7 +48,7 @@ final class InfoCommand implements Command {
                     : VolumeIO.read(file, args.has("--single-channel") ? VolumeIO.ReadOptions.singleChannel()
                             : VolumeIO.ReadOptions.DEFAULT);
         } catch (ChannelCountMismatchException e) {
-            throw new IOException(e.getMessage() + ": add --single-channel to read it so", e);
+            throw new IOException(e.getMessage() + " (add --single-channel)", e);
         }
         String format = layout != null ? VolumeFormat.RAW.key() : VolumeIO.detectFormat(file).key();
         out.println(args.has("--json") ? json(file, format, volume) : text(file, format, volume));
@@ -56,7 +56,7 @@ final class InfoCommand implements Command {
     }
 
     /** The layout the raw options give, or null when none is given (the reader then works it out). */
-    private static RawLayout rawLayout(Args args) {
+    private static RawLayout rawLayout(Args args, Path file) {
         boolean anyRaw = RAW_OPTIONS.stream().anyMatch(args::has);
         if (!anyRaw) {
             return null;
@@ -86,7 +86,11 @@ final class InfoCommand implements Command {
         if (offset < 0) {
             throw args.problem("--offset must be >= 0, got " + offset);
         }
-        return new RawLayout(dims, type, order, offset);
+        try {
+            return new RawLayout(dims, type, order, offset);
+        } catch (IllegalArgumentException e) {
+            throw args.problem("--dims " + args.value("--dims").trim() + " for " + file + ": " + e.getMessage());
+        }
     }
 
     static String json(Path file, String format, Volume v) {
@@ -132,6 +136,9 @@ final class InfoCommand implements Command {
     }
 
     private static String number(double d) {
+        if (!Double.isFinite(d)) {
+            return Double.toString(d);
+        }
         if (d == Math.rint(d) && Math.abs(d) < 1e15) {
             return Long.toString((long) d);
         }

@@ -22,6 +22,12 @@ public final class Main {
     static final int OK = 0;
     static final int INTERNAL_ERROR = 1;
     static final int BAD_INPUT = 2;
+    static final int INTERRUPTED = 130;
+    /**
+     * The longest message printed: a guard, since messages are written short (about 300 characters besides
+     * the paths they name); a longer one is cut, keeping its start.
+     */
+    static final int MAX_MESSAGE = 500;
 
     private static final Set<String> HELP = Set.of("help", "-h", "--help");
     private static final Map<String, Command> COMMANDS = new LinkedHashMap<>();
@@ -70,6 +76,10 @@ public final class Main {
                 }
                 return done(command.run(rest, out, err));
             }
+            if (first.isBlank()) {
+                err.println("volvis: an empty argument is neither a command nor a file; run 'volvis help' for usage");
+                return done(BAD_INPUT);
+            }
             if (first.startsWith("-")) {
                 err.println("volvis: unknown option " + first);
                 err.print(usage());
@@ -82,21 +92,29 @@ public final class Main {
             }
             return launcher.open(tokens, out, err);
         } catch (UsageException e) {
-            err.println("volvis" + (commandName == null ? "" : " " + commandName) + ": " + e.getMessage());
+            err.println(oneLine("volvis" + (commandName == null ? "" : " " + commandName) + ": " + e.getMessage()));
             err.println("usage: volvis " + e.usage());
             return done(BAD_INPUT);
+        } catch (InterruptedByUser e) {
+            err.println(oneLine("volvis " + commandName + ": " + e.getMessage()));
+            return done(INTERRUPTED);
         } catch (IllegalArgumentException e) {
-            err.println("volvis: " + e.getMessage());
+            err.println(oneLine("volvis: " + e.getMessage()));
             return done(BAD_INPUT);
         } catch (IOException e) {
-            err.println("volvis: " + describe(e));
+            err.println(oneLine("volvis: " + describe(e)));
             return done(BAD_INPUT);
         } catch (UncheckedIOException e) {
-            err.println("volvis: " + describe(e.getCause()));
+            err.println(oneLine("volvis: " + describe(e.getCause())));
             return done(BAD_INPUT);
-        } catch (RuntimeException | OutOfMemoryError e) {
-            String hint = e instanceof OutOfMemoryError ? " (give Java more memory, e.g. JAVA_OPTS=-Xmx8g)" : "";
-            err.println("volvis: internal error: " + e + hint);
+        } catch (OutOfMemoryError e) {
+            // not a bug but a limit: the checks before each large allocation did not foresee this one
+            err.println("volvis" + (commandName == null ? "" : " " + commandName) + ": out of memory (the Java heap"
+                    + " holds at most " + (Runtime.getRuntime().maxMemory() >> 20) + " MiB); give Java more memory,"
+                    + " e.g. JAVA_OPTS=-Xmx8g");
+            return done(BAD_INPUT);
+        } catch (RuntimeException e) {
+            err.println(oneLine("volvis: internal error: " + e));
             if (debug()) {
                 e.printStackTrace(err);
             } else {
@@ -119,6 +137,12 @@ public final class Main {
         s.append("  volvis help           this text; 'volvis COMMAND --help' for one command\n\n");
         s.append("exit status: 0 success, 1 internal error, 2 bad input (arguments, files, volumes, scenes)\n");
         return s.toString();
+    }
+
+    /** {@code message} on one line of at most {@link #MAX_MESSAGE} characters. */
+    static String oneLine(String message) {
+        String line = message.replaceAll("[\\r\\n\\t]+", " ");
+        return line.length() <= MAX_MESSAGE ? line : line.substring(0, MAX_MESSAGE - 1) + "…";
     }
 
     /** A one-line message for a failed file operation, naming the file. */

@@ -9,12 +9,16 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
+import java.util.concurrent.CancellationException;
 import volvis.bench.FrameTiming;
 import volvis.render.ImageFiles;
 import volvis.render.RaycastRenderer;
 import volvis.render.RenderOptions;
+import volvis.render.RenderProgress;
 import volvis.render.Scene;
+import volvis.render.SceneFormatException;
 import volvis.render.SceneIO;
+import volvis.volume.MemoryCheck;
 import volvis.volume.Volume;
 import volvis.volume.VolumeIO;
 
@@ -23,6 +27,7 @@ import volvis.volume.VolumeIO;
  * scene file (SCENE.md) at full quality. With {@code --repeat N} it renders once to warm up, then N timed
  * frames, and prints one summary line; {@code -o} is then optional. {@code --early-termination} moves the
  * accumulated opacity at which composite rays stop (for comparisons with renderers that stop earlier).
+ * A long frame shows its progress on stderr ({@link ProgressLine}); Ctrl+C stops it without writing a file.
  */
 final class RenderCommand implements Command {
     static final String USAGE = "render SCENE.json -o OUT.png [--threads T] [--repeat N] [--early-termination A]";
@@ -54,6 +59,7 @@ final class RenderCommand implements Command {
         }
 
         Scene scene = SceneIO.read(Command.requireFile(sceneFile, "the scene file"));
+        checkImageMemory(scene, sceneFile);
         Volume volume = VolumeIO.read(Command.requireFile(scene.volume(), "the volume named by " + sceneFile));
         RaycastRenderer renderer = new RaycastRenderer(volume);
         RenderOptions options = RenderOptions.full().withThreads(threads).withEarlyTermination(earlyTermination);
@@ -63,28 +69,53 @@ final class RenderCommand implements Command {
                     1 - earlyTermination));
         }
 
-        int[] frame = renderer.render(scene, options);
-        if (repeat > 0) {
-            FrameTiming.Timed<int[]> timed = FrameTiming.measure(() -> renderer.render(scene, options), 0, repeat, repeat, 0);
-            frame = timed.frame();
-            FrameTiming t = timed.timing();
-            out.println(String.format(Locale.ROOT, "frames=%d median_ms=%.2f min_ms=%.2f max_ms=%.2f",
-                    t.repeats(), t.medianMs(), t.minMs(), t.maxMs()));
-        }
-        if (output != null) {
-            ImageFiles.writePng(frame, scene.width(), scene.height(), output);
+        int[] frame;
+        try (Interruptible interruptible = new Interruptible()) {
+            RenderProgress progress = new RenderProgress();
+            try (ProgressLine line = new ProgressLine(progress, err)) {
+                frame = renderer.render(scene, options, interruptible::requested, progress);
+            }
+            if (repeat > 0) {
+                FrameTiming.Timed<int[]> timed = FrameTiming.measure(
+                        () -> renderer.render(scene, options, interruptible::requested), 0, repeat, repeat, 0);
+                frame = timed.frame();
+                FrameTiming t = timed.timing();
+                out.println(String.format(Locale.ROOT, "frames=%d median_ms=%.2f min_ms=%.2f max_ms=%.2f",
+                        t.repeats(), t.medianMs(), t.minMs(), t.maxMs()));
+            }
+            if (output != null) {
+                ImageFiles.writePng(frame, scene.width(), scene.height(), output);
+            }
+        } catch (CancellationException e) {
+            throw new InterruptedByUser("the render of " + sceneFile + " stopped" + (output == null ? ""
+                    : "; " + output + " was not written"));
+        } catch (IllegalArgumentException e) { // the renderer refused the scene with this volume
+            throw new SceneFormatException(sceneFile, e.getMessage(), e);
         }
         return 0;
     }
 
     /** Fails before the (possibly long) render when the PNG could not be written anyway. */
     private static void checkOutput(Path output, Args args) throws IOException {
-        if (!output.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".png")) {
+        Path name = output.getFileName();
+        if (name == null || !name.toString().toLowerCase(Locale.ROOT).endsWith(".png")) {
             throw args.problem("render writes PNG files: the output name must end in .png, got " + output);
+        }
+        if (Files.isDirectory(output)) {
+            throw args.problem("the output " + output + " is a folder, not a file name");
         }
         Path folder = output.toAbsolutePath().getParent();
         if (folder != null && !Files.isDirectory(folder)) {
             throw new NoSuchFileException(folder.toString(), null, "the output folder does not exist");
+        }
+    }
+
+    /** The frame's pixels and the PNG's copy of them must fit the heap beside the volume (checked before reading it). */
+    private static void checkImageMemory(Scene scene, Path sceneFile) throws SceneFormatException {
+        long bytes = 8L * scene.width() * scene.height();
+        if (!MemoryCheck.fits(bytes)) {
+            throw new SceneFormatException(sceneFile, "'image' " + scene.width() + "x" + scene.height()
+                    + " is too large for this Java heap: its pixels " + MemoryCheck.shortfall(bytes));
         }
     }
 }

@@ -9,7 +9,11 @@ import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.ExecutionException;
 import java.util.function.Consumer;
 import javax.swing.SwingWorker;
+import volvis.render.RaycastRenderer;
+import volvis.render.RenderOptions;
+import volvis.render.SceneFormatException;
 import volvis.render.SceneIO;
+import volvis.render.UnrenderableSceneException;
 import volvis.render.Scene;
 import volvis.volume.RawLayout;
 import volvis.volume.ChannelCountMismatchException;
@@ -69,6 +73,11 @@ public final class VolumeLoader {
         return run(() -> {
             Scene s = SceneIO.read(sceneFile);
             Volume v = VolumeIO.read(s.volume());
+            try {
+                RaycastRenderer.checkRayWork(s, v, RenderOptions.full());
+            } catch (UnrenderableSceneException e) {
+                throw new SceneFormatException(sceneFile, e.getMessage(), e);
+            }
             prepare(v);
             return new Loaded(v, s.volume(), formatName(s.volume(), false), s);
         });

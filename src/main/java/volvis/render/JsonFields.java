@@ -5,6 +5,7 @@ import com.google.gson.JsonElement;
 import com.google.gson.JsonObject;
 import java.util.List;
 import java.util.function.Supplier;
+import volvis.volume.UserText;
 
 /**
  * Checked access to one JSON object of a scene or preset file. It rejects keys outside its known
@@ -34,7 +35,7 @@ final class JsonFields {
             if (!known.contains(key)) {
                 String where = path.isEmpty() ? "at top level" : "in " + path;
                 String hint = closest(key, known);
-                throw source.error("unknown key '" + key + "' " + where + " ("
+                throw source.error("unknown key " + UserText.quote(key) + " " + where + " ("
                         + (hint == null ? "" : "did you mean '" + hint + "'? ") + "known: " + String.join(", ", known) + ")");
             }
         }

@@ -10,14 +10,17 @@ import com.google.gson.stream.JsonReader;
 import com.google.gson.stream.JsonToken;
 import java.io.EOFException;
 import java.io.IOException;
+import java.io.InputStream;
 import java.io.StringReader;
 import java.nio.ByteBuffer;
 import java.nio.charset.CharacterCodingException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
+import volvis.volume.UserText;
 
 /**
  * Strict JSON parsing for scene and preset files: RFC 8259 only (no comments, NaN or trailing text),
@@ -31,11 +34,30 @@ final class JsonSource {
         this.name = name;
     }
 
-    /** Reads a UTF-8 file (a leading byte-order mark is allowed) and parses it as one JSON object. */
+    /**
+     * Reads a UTF-8 file (a leading byte-order mark is allowed) and parses it as one JSON object. The file
+     * must be a regular file of at most {@link SceneIO#MAX_FILE_BYTES}: a device, a FIFO or a huge file
+     * is refused before it is read (at most that many bytes are ever read).
+     */
     static JsonObject readObject(Path file, JsonSource source) throws IOException {
+        if (!Files.exists(file)) {
+            throw new NoSuchFileException(file.toString());
+        }
+        if (!Files.isRegularFile(file)) {
+            throw source.error(Files.isDirectory(file) ? "is a folder, not a scene file" : "not a regular file (a device,"
+                    + " a FIFO or a socket): a scene must be a JSON file");
+        }
+        byte[] bytes;
+        try (InputStream in = Files.newInputStream(file)) {
+            bytes = in.readNBytes(SceneIO.MAX_FILE_BYTES + 1);
+        }
+        if (bytes.length > SceneIO.MAX_FILE_BYTES) {
+            throw source.error("larger than the " + SceneIO.MAX_FILE_BYTES / (1 << 20) + " MiB a scene file may have"
+                    + " (" + Files.size(file) + " bytes)");
+        }
         String text;
         try {
-            text = StandardCharsets.UTF_8.newDecoder().decode(ByteBuffer.wrap(Files.readAllBytes(file))).toString();
+            text = StandardCharsets.UTF_8.newDecoder().decode(ByteBuffer.wrap(bytes)).toString();
         } catch (CharacterCodingException e) {
             throw source.error("not valid UTF-8 text");
         }
@@ -88,7 +110,7 @@ final class JsonSource {
         String first = gsonMessage == null ? "malformed input" : gsonMessage.lines().findFirst().orElse("");
         first = first.replace("Use JsonReader.setStrictness(Strictness.LENIENT) to accept malformed JSON", "malformed JSON");
         Matcher m = Pattern.compile(" path \\$\\.?(\\S*)").matcher(first);
-        return m.replaceFirst(mr -> mr.group(1).isEmpty() ? "" : " (near '" + mr.group(1) + "')").trim();
+        return m.replaceFirst(mr -> mr.group(1).isEmpty() ? "" : " (near " + UserText.quote(mr.group(1)) + ")").trim();
     }
 
     private SceneFormatException error(String problem, Throwable cause) {
@@ -105,7 +127,7 @@ final class JsonSource {
                     String inner = where.equals("top level") ? key : where + "." + key;
                     JsonElement value = parseValue(reader, inner);
                     if (object.has(key)) {
-                        throw error("duplicate key '" + key + "' " + (where.equals("top level") ? "at top level" : "in " + where));
+                        throw error("duplicate key " + UserText.quote(key) + " " + (where.equals("top level") ? "at top level" : "in " + UserText.shorten(where)));
                     }
                     object.add(key, value);
                 }

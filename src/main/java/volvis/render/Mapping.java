@@ -1,5 +1,7 @@
 package volvis.render;
 
+import volvis.volume.UserText;
+
 /** How slicer, MIP and LMIP turn a value into a colour (the scene's {@code mapping} key). */
 public enum Mapping {
     GRAY("gray"),
@@ -21,6 +23,6 @@ public enum Mapping {
                 return m;
             }
         }
-        throw new IllegalArgumentException("unknown mapping '" + key + "' (expected gray or transferFunction)");
+        throw new IllegalArgumentException("unknown mapping " + UserText.quote(key) + " (expected gray or transferFunction)");
     }
 }

@@ -1,5 +1,7 @@
 package volvis.render;
 
+import volvis.volume.UserText;
+
 /** The render modes of the scene's {@code mode} key. */
 public enum Mode {
     SLICER("slicer"),
@@ -31,7 +33,7 @@ public enum Mode {
                 return m;
             }
         }
-        throw new IllegalArgumentException("unknown mode '" + key
-                + "' (expected slicer, mip, lmip, composite, isosurface, levoy or kniss)");
+        throw new IllegalArgumentException("unknown mode " + UserText.quote(key)
+                + " (expected slicer, mip, lmip, composite, isosurface, levoy or kniss)");
     }
 }

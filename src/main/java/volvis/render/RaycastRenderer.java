@@ -18,6 +18,7 @@ import volvis.volume.Filter;
 import volvis.volume.GradientField;
 import volvis.volume.GradientVolume;
 import volvis.volume.OnTheFlyGradients;
+import volvis.volume.UserText;
 import volvis.volume.Volume;
 
 /**
@@ -36,6 +37,12 @@ public final class RaycastRenderer {
      * to amortise the bookkeeping.
      */
     static final int TILE = 32;
+    /**
+     * The most samples one ray may take (2²⁴: a 16 384-voxel diagonal at a thousandth of a voxel). It bounds
+     * the work of a ray, so no sample count overflows and no ray runs for hours; a frame of many rays is
+     * never refused for its size.
+     */
+    public static final long MAX_SAMPLES_PER_RAY = 1 << 24;
 
     private final Volume volume;
     private volatile Volume spacedVolume;
@@ -74,14 +81,26 @@ public final class RaycastRenderer {
      * @throws IllegalArgumentException when the volume has fewer than 2 voxels along an axis
      */
     public int[] render(Scene scene, RenderOptions options, BooleanSupplier cancelled) {
+        return render(scene, options, cancelled, new RenderProgress());
+    }
+
+    /**
+     * Renders {@code scene} as {@link #render(Scene, RenderOptions, BooleanSupplier)} does, counting finished
+     * tiles in {@code progress}.
+     *
+     * @throws UnrenderableSceneException when one ray would take more than {@link #MAX_SAMPLES_PER_RAY} samples
+     */
+    public int[] render(Scene scene, RenderOptions options, BooleanSupplier cancelled, RenderProgress progress) {
         Objects.requireNonNull(scene, "scene");
         Objects.requireNonNull(options, "options");
         Objects.requireNonNull(cancelled, "cancelled");
+        Objects.requireNonNull(progress, "progress");
         checkRenderable();
+        checkRayWork(scene, options);
         int k = options.blockSize();
         int width = scene.width();
         int height = scene.height();
-        FrameJob job = execute(scene, options, cancelled, k, k == 1);
+        FrameJob job = execute(scene, options, cancelled, progress, k, k == 1);
         return k == 1 ? job.pixels : BlockUpsampler.upsample(job.coarse, job.columns, job.rows, k, width, height,
                 options.upsample());
     }
@@ -92,7 +111,8 @@ public final class RaycastRenderer {
      */
     double[] renderColors(Scene scene, RenderOptions options) {
         checkRenderable();
-        return execute(scene, options, () -> false, 1, false).coarse;
+        checkRayWork(scene, options);
+        return execute(scene, options, () -> false, new RenderProgress(), 1, false).coarse;
     }
 
     /** The volume this renderer samples for {@code scene} (the loaded one with the scene's spacing, cached). */
@@ -100,13 +120,15 @@ public final class RaycastRenderer {
         return spaced(scene);
     }
 
-    private FrameJob execute(Scene scene, RenderOptions options, BooleanSupplier cancelled, int block, boolean argb) {
+    private FrameJob execute(Scene scene, RenderOptions options, BooleanSupplier cancelled, RenderProgress progress,
+                             int block, boolean argb) {
         Frame frame = frame(scene, options);
         int columns = ceilDiv(scene.width(), block);
         int rows = ceilDiv(scene.height(), block);
         FrameJob job = argb
-                ? new FrameJob(frame, columns, rows, block, cancelled, new int[columns * rows], null)
-                : new FrameJob(frame, columns, rows, block, cancelled, null, new double[3 * columns * rows]);
+                ? new FrameJob(frame, columns, rows, block, cancelled, progress, new int[columns * rows], null)
+                : new FrameJob(frame, columns, rows, block, cancelled, progress, null, new double[3 * columns * rows]);
+        progress.start(job.tileCount());
         run(job, Math.min(options.threads(), job.tileCount()));
         if (job.cancelled.get()) {
             throw new CancellationException("render cancelled");
@@ -132,6 +154,41 @@ public final class RaycastRenderer {
             throw new IllegalArgumentException("cannot render volume '" + volume.name() + "' of " + volume.dimX() + "x"
                     + volume.dimY() + "x" + volume.dimZ() + " voxels: rendering needs at least 2 voxels along every axis");
         }
+    }
+
+    private void checkRayWork(Scene scene, RenderOptions options) {
+        checkRayWork(scene, volume, options);
+    }
+
+    /**
+     * Refuses a scene one of whose rays through {@code volume} would take more than
+     * {@link #MAX_SAMPLES_PER_RAY} samples with these options: no ray inside the box is longer than its
+     * diagonal. Modes that sample a plane take one sample a ray. For callers that check a scene before
+     * they replace what they show (the application's scene loading).
+     *
+     * @throws UnrenderableSceneException naming the {@code step} key
+     */
+    public static void checkRayWork(Scene scene, Volume volume, RenderOptions options) {
+        if (scene.mode() == Mode.SLICER) {
+            return;
+        }
+        double[] spacing = scene.spacing() != null ? scene.spacing() : volume.spacing();
+        double diagonal = Math.sqrt(square((volume.dimX() - 1) * spacing[0]) + square((volume.dimY() - 1) * spacing[1])
+                + square((volume.dimZ() - 1) * spacing[2]));
+        double sceneStep = scene.step() != null ? scene.step() : Math.min(spacing[0], Math.min(spacing[1], spacing[2]));
+        double step = sceneStep * options.stepMultiplier();
+        double samples = diagonal / step + 1;
+        if (!(samples <= MAX_SAMPLES_PER_RAY)) {
+            String given = UserText.number(sceneStep) + (scene.step() != null ? "" : " (the default: the smallest spacing)");
+            throw new UnrenderableSceneException("step", String.format(java.util.Locale.ROOT,
+                    "%s gives up to %.3g samples along one ray (the box diagonal is %.4g); at most %d are allowed:"
+                            + " use a step of at least %s", given, samples, diagonal, MAX_SAMPLES_PER_RAY,
+                    UserText.roundedUp(diagonal / (MAX_SAMPLES_PER_RAY - 1) / options.stepMultiplier())));
+        }
+    }
+
+    private static double square(double x) {
+        return x * x;
     }
 
     /** The volume with the scene's spacing, kept between frames (its gradients belong to it). */
@@ -413,6 +470,7 @@ public final class RaycastRenderer {
         final int rows;
         final int block;
         final BooleanSupplier cancelledBySupplier;
+        final RenderProgress progress;
         final int[] pixels;
         final double[] coarse;
         final AtomicInteger nextTile = new AtomicInteger();
@@ -421,12 +479,14 @@ public final class RaycastRenderer {
         final int tilesAcross;
         final int tile;
 
-        FrameJob(Frame frame, int columns, int rows, int block, BooleanSupplier cancelled, int[] pixels, double[] coarse) {
+        FrameJob(Frame frame, int columns, int rows, int block, BooleanSupplier cancelled, RenderProgress progress,
+                 int[] pixels, double[] coarse) {
             this.frame = frame;
             this.columns = columns;
             this.rows = rows;
             this.block = block;
             this.cancelledBySupplier = cancelled;
+            this.progress = progress;
             this.pixels = pixels;
             this.coarse = coarse;
             // TILE pixels whatever the block, so that a block frame has as many tiles to balance as a full one
@@ -480,6 +540,7 @@ public final class RaycastRenderer {
                         }
                     }
                 }
+                progress.tileDone();
             }
         }
     }

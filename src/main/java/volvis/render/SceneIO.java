@@ -29,6 +29,12 @@ import java.nio.file.Path;
  * </ul>
  */
 public final class SceneIO {
+    /**
+     * The largest scene or preset file read (4 MiB): a scene the application writes is a few KB, one with a
+     * control point for every 16-bit value about 4 MB. Parsing costs about 30 bytes of heap per byte.
+     */
+    public static final int MAX_FILE_BYTES = 4 << 20;
+
     private SceneIO() {
     }
 

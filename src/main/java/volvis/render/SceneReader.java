@@ -5,6 +5,7 @@ import java.nio.file.InvalidPathException;
 import java.nio.file.Path;
 import java.util.List;
 import volvis.volume.Filter;
+import volvis.volume.Volume;
 
 /** Turns the JSON object of a scene file into a {@link Scene}, checking every key and value (SCENE.md). */
 final class SceneReader {
@@ -32,6 +33,10 @@ final class SceneReader {
             for (int i = 0; i < 3; i++) {
                 if (!(s[i] > 0)) {
                     throw source.error("'spacing[" + i + "]' must be > 0, got " + JsonText.number(s[i]));
+                }
+                String problem = Volume.spacingProblem(s[i]);
+                if (problem != null) {
+                    throw source.error("'spacing[" + i + "]': " + problem);
                 }
             }
             b.spacing(s);

@@ -1,5 +1,7 @@
 package volvis.render;
 
+import volvis.volume.UserText;
+
 /** The shading models of the scene's {@code shading.model} key. */
 public enum ShadingModel {
     NONE("none"),
@@ -24,7 +26,7 @@ public enum ShadingModel {
                 return m;
             }
         }
-        throw new IllegalArgumentException("unknown shading model '" + key
-                + "' (expected none, phong, blinn, schlick or gooch)");
+        throw new IllegalArgumentException("unknown shading model " + UserText.quote(key)
+                + " (expected none, phong, blinn, schlick or gooch)");
     }
 }

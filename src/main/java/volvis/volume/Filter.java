@@ -31,7 +31,7 @@ public enum Filter {
                 return f;
             }
         }
-        throw new IllegalArgumentException("unknown interpolation '" + key
-                + "' (expected nearest, trilinear, tricubic or bspline)");
+        throw new IllegalArgumentException("unknown interpolation " + UserText.quote(key)
+                + " (expected nearest, trilinear, tricubic or bspline)");
     }
 }

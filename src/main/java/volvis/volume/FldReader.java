@@ -43,7 +43,7 @@ final class FldReader {
         expectInt(h, "veclen", 1);
         String field = h.require("field", "uniform").trim();
         if (!field.equalsIgnoreCase("uniform")) {
-            throw h.error("field", "expected 'uniform', got '" + field + "' (rectilinear and irregular fields are not supported)");
+            throw h.error("field", "expected 'uniform', got " + UserText.quote(field) + " (rectilinear and irregular fields are not supported)");
         }
         int[] dims = {dim(h, "dim1"), dim(h, "dim2"), dim(h, "dim3")};
         ElementType type = dataType(h);
@@ -86,6 +86,7 @@ final class FldReader {
         String[] lines = text.split("\r?\n", -1);
         for (int i = 0; i < lines.length; i++) {
             String line = lines[i];
+            HeaderFields.requireTextLine(file, i + 1, line);
             int hash = line.indexOf('#');
             if (hash >= 0) {
                 line = line.substring(0, hash);
@@ -96,12 +97,12 @@ final class FldReader {
             }
             String lower = line.toLowerCase(Locale.ROOT);
             if (lower.startsWith("variable") || lower.startsWith("coord")) {
-                throw new VolumeFormatException(file, "line " + (i + 1) + ": external data references ('" + line
-                        + "') are not supported; VolVis reads internal fields with the voxels after the two form feeds");
+                throw new VolumeFormatException(file, "line " + (i + 1) + ": external data references (" + UserText.quote(line)
+                        + ") are not supported; VolVis reads internal fields with the voxels after the two form feeds");
             }
             int eq = line.indexOf('=');
             if (eq <= 0) {
-                throw new VolumeFormatException(file, "line " + (i + 1) + ": expected key=value, got '" + line + "'");
+                throw new VolumeFormatException(file, "line " + (i + 1) + ": expected key=value, got " + UserText.quote(line));
             }
             h.put(line.substring(0, eq).trim(), unquote(line.substring(eq + 1).trim()), i + 1);
         }
@@ -132,7 +133,7 @@ final class FldReader {
         return switch (data) {
             case "byte", "unsigned byte", "ubyte", "uchar", "unsigned char" -> ElementType.UINT8;
             case "short", "unsigned short", "ushort" -> ElementType.UINT16;
-            default -> throw h.error("data", "expected byte or short, got '" + data + "'");
+            default -> throw h.error("data", "expected byte or short, got " + UserText.quote(data));
         };
     }
 
@@ -150,12 +151,15 @@ final class FldReader {
         }
         double[] s = new double[3];
         for (int a = 0; a < 3; a++) {
-            s[a] = dims[a] == 1 ? 1 : Math.abs(max.get()[a] - min.get()[a]) / (dims[a] - 1);
-            if (!(s[a] > 0)) {
-                throw h.error("max_ext", "axis " + (a + 1) + " has zero extent (min_ext equals max_ext) for "
-                        + dims[a] + " samples; expected max_ext != min_ext");
+            double lo = min.get()[a];
+            double hi = max.get()[a];
+            if (dims[a] > 1 && !(hi > lo)) {
+                throw h.error("max_ext", "axis " + (a + 1) + ": expected max_ext > min_ext for " + dims[a]
+                        + " samples, got " + UserText.number(hi) + (hi == lo ? " = " : " < ") + UserText.number(lo));
             }
+            s[a] = dims[a] == 1 ? 1 : (hi - lo) / (dims[a] - 1);
         }
+        h.checkSpacing("max_ext", s, "(max_ext - min_ext) / (dim - 1)");
         return s;
     }
 }

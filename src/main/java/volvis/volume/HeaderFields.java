@@ -32,7 +32,7 @@ final class HeaderFields {
     void put(String key, String value, int line) throws VolumeFormatException {
         Entry old = entries.putIfAbsent(norm(key), new Entry(key, value, line));
         if (old != null) {
-            throw new VolumeFormatException(file, "field '" + key + "' appears twice (lines " + old.line + " and " + line + ")");
+            throw new VolumeFormatException(file, "field " + UserText.quote(key) + " appears twice (lines " + old.line + " and " + line + ")");
         }
     }
 
@@ -95,7 +95,7 @@ final class HeaderFields {
         try {
             return Integer.parseInt(text.trim());
         } catch (NumberFormatException e) {
-            throw error(key, "expected an integer, got '" + text.trim() + "'");
+            throw error(key, "expected an integer, got " + UserText.quote(text.trim()));
         }
     }
 
@@ -103,7 +103,8 @@ final class HeaderFields {
         try {
             return Long.parseLong(text.trim());
         } catch (NumberFormatException e) {
-            throw error(key, "expected an integer, got '" + text.trim() + "'");
+            throw error(key, "expected an integer from " + Long.MIN_VALUE + " to " + Long.MAX_VALUE + ", got "
+                    + UserText.quote(text.trim()));
         }
     }
 
@@ -120,21 +121,29 @@ final class HeaderFields {
         Path parent = file.toAbsolutePath().getParent();
         Path data = parent == null ? Path.of(name) : parent.resolve(name);
         if (!Files.isRegularFile(data)) {
-            throw error(key, "data file '" + name + "' not found (looked for " + data + ")");
+            throw error(key, "data file " + UserText.quote(name) + " not found");
         }
         return data;
     }
 
+    /** A plain finite decimal number (no hex floats, no NaN or Infinity: see {@link UserText#parseDecimal}). */
     double parseDouble(String key, String text) throws VolumeFormatException {
-        try {
-            double d = Double.parseDouble(text.trim());
-            if (Double.isFinite(d)) {
-                return d;
-            }
-        } catch (NumberFormatException e) {
-            // reported below
+        double d = UserText.parseDecimal(text);
+        if (Double.isNaN(d)) {
+            throw error(key, "expected a finite decimal number, got " + UserText.quote(text.trim()));
         }
-        throw error(key, "expected a finite number, got '" + text.trim() + "'");
+        return d;
+    }
+
+    /** Refuses a voxel size outside the range every volume must keep ({@link Volume#spacingProblem}). */
+    void checkSpacing(String key, double[] spacing, String derivation) throws VolumeFormatException {
+        for (int axis = 0; axis < spacing.length; axis++) {
+            String problem = Volume.spacingProblem(spacing[axis]);
+            if (problem != null) {
+                throw error(key, "axis " + (axis + 1) + " spacing" + (derivation.isEmpty() ? "" : " from " + derivation)
+                        + ": " + problem);
+            }
+        }
     }
 
     /** True/False (MetaImage style; also 1/0 and yes/no). */
@@ -146,14 +155,14 @@ final class HeaderFields {
         return switch (v.get().trim().toLowerCase(Locale.ROOT)) {
             case "true", "1", "yes" -> true;
             case "false", "0", "no" -> false;
-            default -> throw error(key, "expected True or False, got '" + v.get().trim() + "'");
+            default -> throw error(key, "expected True or False, got " + UserText.quote(v.get().trim()));
         };
     }
 
     /** An error about one field, naming its line. */
     VolumeFormatException error(String key, String problem) {
         Entry e = entries.get(norm(key));
-        String where = e == null ? "field '" + key + "'" : "field '" + e.key + "' (line " + e.line + ")";
+        String where = e == null ? "field '" + key + "'" : "field " + UserText.quote(e.key) + " (line " + e.line + ")";
         return new VolumeFormatException(file, where + ": " + problem);
     }
 
@@ -176,6 +185,27 @@ final class HeaderFields {
                     + " voxels, more than the largest supported volume (" + limit + " voxels)");
         }
         return n * dims[2];
+    }
+
+    /** The longest line a text header may have; header lines are short, so a longer one is binary data. */
+    static final int MAX_LINE_CHARS = 4096;
+
+    /**
+     * Refuses a header line that cannot be text: control characters other than tab and carriage return, or
+     * more than {@link #MAX_LINE_CHARS} characters (a binary file, or data where the header should end).
+     */
+    static void requireTextLine(Path file, int lineNo, String line) throws VolumeFormatException {
+        if (line.length() > MAX_LINE_CHARS) {
+            throw new VolumeFormatException(file, "line " + lineNo + " has " + line.length() + " characters, more than a"
+                    + " text header line may have (" + MAX_LINE_CHARS + "): binary data in the header?");
+        }
+        for (int i = 0; i < line.length(); i++) {
+            char c = line.charAt(i);
+            if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7F) {
+                throw new VolumeFormatException(file, "line " + lineNo + " holds the control character "
+                        + String.format("0x%02X", (int) c) + " at column " + (i + 1) + ": binary data in a text header");
+            }
+        }
     }
 
     /** "1 byte", "2 bytes". */

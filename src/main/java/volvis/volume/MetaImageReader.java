@@ -31,7 +31,7 @@ final class MetaImageReader {
         HeaderFields h = header.fields();
         Optional<String> objectType = h.optional("ObjectType");
         if (objectType.isPresent() && !objectType.get().trim().equalsIgnoreCase("Image")) {
-            throw h.error("ObjectType", "expected Image, got '" + objectType.get().trim() + "'");
+            throw h.error("ObjectType", "expected Image, got " + UserText.quote(objectType.get().trim()));
         }
         int ndims = h.requireInt("NDims");
         if (ndims != 3) {
@@ -75,11 +75,18 @@ final class MetaImageReader {
             if (channels > 1) {
                 throw channelError(h, channels);
             }
+            if (headerSize > dataSize - base) {
+                throw h.error("HeaderSize", headerSize + " bytes to skip, but " + dataName + " holds "
+                        + Math.max(0, dataSize - base) + (base > 0 ? " after the header" : ""));
+            }
             long offset = base + headerSize;
             long end = dataSize;
             if (h.has("CompressedDataSize")) {
                 long csize = h.parseLong("CompressedDataSize", h.require("CompressedDataSize", ""));
-                if (offset + csize > dataSize) {
+                if (csize <= 0) {
+                    throw h.error("CompressedDataSize", "expected a positive byte count, got " + csize);
+                }
+                if (csize > dataSize - offset) {
                     throw h.error("CompressedDataSize", csize + " compressed bytes claimed, " + dataName + " holds "
                             + Math.max(0, dataSize - offset) + " after the header");
                 }
@@ -92,14 +99,12 @@ final class MetaImageReader {
         long available = dataSize - base - Math.max(headerSize, 0);
         if (available < payload) {
             if (channels > 1 && available == oneChannel) {
-                throw new ChannelCountMismatchException(file, "header and data contradict each other: ElementNumberOfChannels = "
-                        + channels + " with " + shape + " claims " + payload + " bytes of data, but " + dataName + " holds "
-                        + available + (headerSize == -1 ? "" : " after the header") + ", exactly one channel per voxel"
-                        + (headerSize == -1 ? " (HeaderSize = -1 would put the data at the end)" : "")
-                        + "; it can be read as one channel (single-channel reading)");
+                throw new ChannelCountMismatchException(file, "header and data contradict each other: ElementNumberOfChannels"
+                        + " = " + channels + " with " + shape + " needs " + payload + " bytes, " + dataName + " holds "
+                        + available + ", one channel per voxel (single-channel reading reads it)");
             }
             throw new VolumeFormatException(file, "truncated: " + shape + (channels > 1 ? " x " + channels + " channels" : "")
-                    + " needs " + payload + " bytes, " + dataName + " holds " + available
+                    + " needs " + payload + " bytes, " + dataName + " holds " + Math.max(available, 0)
                     + (base + Math.max(headerSize, 0) > 0 ? " after the header" : ""));
         }
         if (headerSize != -1 && available > payload) {
@@ -133,17 +138,21 @@ final class MetaImageReader {
             lineNo++;
             String line = new String(b, start, nl - start, StandardCharsets.ISO_8859_1).trim();
             start = nl + 1;
+            HeaderFields.requireTextLine(file, lineNo, line);
             if (line.isEmpty()) {
                 continue;
             }
             int eq = line.indexOf('=');
             if (eq <= 0) {
-                throw new VolumeFormatException(file, "line " + lineNo + ": expected 'Key = Value', got '"
-                        + shorten(line) + "'");
+                throw new VolumeFormatException(file, "line " + lineNo + ": expected 'Key = Value', got "
+                        + UserText.quote(line));
             }
             String key = line.substring(0, eq).trim();
             h.put(key, line.substring(eq + 1).trim(), lineNo);
             if (key.equalsIgnoreCase("ElementDataFile")) {
+                if (!line.substring(eq + 1).trim().equalsIgnoreCase("LOCAL")) {
+                    requireNothingAfter(file, b, start, lineNo);
+                }
                 return new Header(h, Math.min(start, b.length));
             }
         }
@@ -151,8 +160,26 @@ final class MetaImageReader {
                 + " the header's last line)");
     }
 
-    private static String shorten(String s) {
-        return s.length() > 60 ? s.substring(0, 60) + "..." : s;
+    /**
+     * A header whose data lies in another file ends at ElementDataFile: MetaImage readers stop there, so a
+     * field after it would be silently ignored (and is refused instead).
+     */
+    private static void requireNothingAfter(Path file, byte[] b, int from, int lineNo) throws VolumeFormatException {
+        int line = lineNo + 1;
+        int start = from;
+        while (start < b.length) {
+            int nl = start;
+            while (nl < b.length && b[nl] != '\n') {
+                nl++;
+            }
+            String text = new String(b, start, nl - start, StandardCharsets.ISO_8859_1).trim();
+            if (!text.isEmpty()) {
+                throw new VolumeFormatException(file, "line " + line + ": " + UserText.quote(text) + " after ElementDataFile"
+                        + " (line " + lineNo + "), which must be the header's last field");
+            }
+            start = nl + 1;
+            line++;
+        }
     }
 
     private static ElementType elementType(HeaderFields h) throws VolumeFormatException {
@@ -166,7 +193,7 @@ final class MetaImageReader {
             case "MET_INT" -> ElementType.INT32;
             case "MET_FLOAT" -> ElementType.FLOAT32;
             case "MET_DOUBLE" -> ElementType.FLOAT64;
-            default -> throw h.error("ElementType", "unsupported '" + t + "'; expected MET_UCHAR, MET_CHAR, MET_USHORT,"
+            default -> throw h.error("ElementType", "unsupported " + UserText.quote(t) + "; expected MET_UCHAR, MET_CHAR, MET_USHORT,"
                     + " MET_SHORT, MET_UINT, MET_INT, MET_FLOAT or MET_DOUBLE");
         };
     }
@@ -177,11 +204,7 @@ final class MetaImageReader {
         if (s.isEmpty()) {
             return new double[] {1, 1, 1};
         }
-        for (double v : s.get()) {
-            if (!(v > 0)) {
-                throw h.error(key, "expected three positive numbers, got " + v);
-            }
-        }
+        h.checkSpacing(key, s.get(), "");
         return s.get();
     }
 
@@ -191,7 +214,7 @@ final class MetaImageReader {
             return file;
         }
         if (name.isEmpty() || name.toUpperCase(Locale.ROOT).startsWith("LIST") || name.contains("%")) {
-            throw h.error("ElementDataFile", "'" + name + "': data split over several files is not supported; expected"
+            throw h.error("ElementDataFile", UserText.quote(name) + ": data split over several files is not supported; expected"
                     + " LOCAL or one file name");
         }
         return h.dataFileBeside("ElementDataFile", name, file);

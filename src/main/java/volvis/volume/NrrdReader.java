@@ -46,7 +46,7 @@ final class NrrdReader {
         boolean gzip = switch (encoding) {
             case "raw" -> false;
             case "gzip", "gz" -> true;
-            default -> throw h.error("encoding", "unsupported '" + encoding + "'; expected raw or gzip");
+            default -> throw h.error("encoding", "unsupported " + UserText.quote(encoding) + "; expected raw or gzip");
         };
         ByteOrder order = endian(h, type);
         double[] spacing = spacing(h);
@@ -90,7 +90,7 @@ final class NrrdReader {
     private static Header parse(Path file) throws IOException {
         byte[] b = HeaderFields.readPrefix(file, MAX_HEADER_BYTES);
         String magic = new String(b, 0, Math.min(8, b.length), StandardCharsets.ISO_8859_1);
-        if (!magic.startsWith(MAGIC) || magic.length() < 8 || !Character.isDigit(magic.charAt(7))) {
+        if (!magic.startsWith(MAGIC) || magic.length() < 8 || magic.charAt(7) < '1' || magic.charAt(7) > '5') {
             throw new VolumeFormatException(file, "not a NRRD file: expected the magic 'NRRD0001'..'NRRD0005' at the start");
         }
         HeaderFields h = new HeaderFields(file);
@@ -105,6 +105,9 @@ final class NrrdReader {
             String line = new String(b, start, nl - start, StandardCharsets.ISO_8859_1);
             line = line.endsWith("\r") ? line.substring(0, line.length() - 1) : line;
             start = nl + 1;
+            if (!line.isBlank()) {
+                HeaderFields.requireTextLine(file, lineNo, line);
+            }
             if (lineNo == 1 || line.startsWith("#")) {
                 continue;
             }
@@ -117,7 +120,7 @@ final class NrrdReader {
                 continue; // key:=value pairs carry no layout information
             }
             if (field <= 0) {
-                throw new VolumeFormatException(file, "line " + lineNo + ": expected 'field: description', got '" + line + "'");
+                throw new VolumeFormatException(file, "line " + lineNo + ": expected 'field: description', got " + UserText.quote(line));
             }
             String key = line.substring(0, field).trim().toLowerCase(Locale.ROOT);
             h.put(key.equals("datafile") ? "data file" : key, line.substring(field + 2).trim(), lineNo);
@@ -139,7 +142,7 @@ final class NrrdReader {
             case "int", "signed int", "int32", "int32_t" -> ElementType.INT32;
             case "float" -> ElementType.FLOAT32;
             case "double" -> ElementType.FLOAT64;
-            default -> throw h.error("type", "unsupported '" + t + "'; expected uchar, char, ushort, short, uint, int,"
+            default -> throw h.error("type", "unsupported " + UserText.quote(t) + "; expected uchar, char, ushort, short, uint, int,"
                     + " float or double");
         };
     }
@@ -156,7 +159,7 @@ final class NrrdReader {
         return switch (e.get().trim().toLowerCase(Locale.ROOT)) {
             case "little" -> ByteOrder.LITTLE_ENDIAN;
             case "big" -> ByteOrder.BIG_ENDIAN;
-            default -> throw h.error("endian", "expected little or big, got '" + e.get().trim() + "'");
+            default -> throw h.error("endian", "expected little or big, got " + UserText.quote(e.get().trim()));
         };
     }
 
@@ -186,6 +189,7 @@ final class NrrdReader {
             if (axis != 3) {
                 throw h.error("space directions", "expected 3 vectors like (1,0,0), got " + axis);
             }
+            h.checkSpacing("space directions", s, "the vector's length");
             return s;
         }
         Optional<String> sp = h.optional("spacings");
@@ -202,6 +206,7 @@ final class NrrdReader {
                     }
                 }
             }
+            h.checkSpacing("spacings", s, "");
         }
         return s;
     }
@@ -217,7 +222,7 @@ final class NrrdReader {
         }
         String name = v.get().trim();
         if (name.isEmpty() || name.startsWith("LIST") || name.contains("%") || HeaderFields.tokens(name).length > 1) {
-            throw h.error("data file", "'" + name + "': data split over several files is not supported; expected one file name");
+            throw h.error("data file", UserText.quote(name) + ": data split over several files is not supported; expected one file name");
         }
         return h.dataFileBeside("data file", name, file);
     }

@@ -47,7 +47,7 @@ public final class Phantoms {
             case "shell" -> shell(dims, VoxelType.UINT8);
             case "ramp" -> ramp(dims, nx > 256 ? VoxelType.UINT16 : VoxelType.UINT8);
             case "ct-phantom" -> ctPhantom(dims, CT_SEED);
-            default -> throw new IllegalArgumentException("unknown phantom kind '" + kind + "' (expected one of "
+            default -> throw new IllegalArgumentException("unknown phantom kind " + UserText.quote(kind) + " (expected one of "
                     + String.join(", ", kinds()) + ")");
         };
     }

@@ -20,6 +20,8 @@ import java.util.regex.Pattern;
  */
 final class RawNames {
     private static final Pattern DIMS = Pattern.compile("(?<![0-9])([0-9]{1,10})[xX]([0-9]{1,10})[xX]([0-9]{1,10})(?![0-9])");
+    /** A run of sizes joined by x, however many: a name with four or more is not a 3-D layout. */
+    private static final Pattern SIZE_RUN = Pattern.compile("(?<![0-9])[0-9]+(?:[xX][0-9]+)+(?![0-9])");
     private static final Set<String> UINT8 = Set.of("uint8", "u8", "ubyte", "uchar", "8bit");
     private static final Set<String> UINT16 = Set.of("uint16", "u16", "ushort", "16bit");
     private static final Set<String> OTHER_TYPES = Set.of("int8", "int16", "int32", "uint32", "int64", "uint64",
@@ -37,6 +39,14 @@ final class RawNames {
 
     static Parsed parse(String fileName) {
         String stem = fileName.contains(".") ? fileName.substring(0, fileName.lastIndexOf('.')) : fileName;
+        Matcher run = SIZE_RUN.matcher(stem);
+        while (run.find()) {
+            int sizes = run.group().split("[xX]").length;
+            if (sizes > 3) {
+                return new Parsed(new int[] {1, 1, 1}, null, ByteOrder.LITTLE_ENDIAN, "it names " + sizes + " dimensions ("
+                        + UserText.quote(run.group()) + "), but VolVis reads 3-D volumes of one value per voxel");
+            }
+        }
         Matcher m = DIMS.matcher(stem);
         if (!m.find()) {
             return new Parsed(null, null, ByteOrder.LITTLE_ENDIAN, null);
@@ -46,7 +56,7 @@ final class RawNames {
         for (int i = 0; i < 3; i++) {
             long d = Long.parseLong(m.group(i + 1));
             if (d < 1 || d > Integer.MAX_VALUE) {
-                problem = "dimension " + m.group(i + 1) + " in '" + m.group() + "' is out of range (expected 1.."
+                problem = "dimension " + m.group(i + 1) + " in " + UserText.quote(m.group()) + " is out of range (expected 1.."
                         + Integer.MAX_VALUE + ")";
             }
             dims[i] = (int) Math.max(1, Math.min(d, Integer.MAX_VALUE));

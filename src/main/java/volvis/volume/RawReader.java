@@ -16,8 +16,12 @@ final class RawReader {
 
     static Volume read(Path file, RawLayout layout) throws IOException {
         long size = Files.size(file);
+        if (layout.headerBytes() > size) {
+            throw new VolumeFormatException(file, "the header offset of " + HeaderFields.bytes(layout.headerBytes())
+                    + " lies beyond the end of the file (" + HeaderFields.bytes(size) + ")");
+        }
         long payload = layout.payloadBytes();
-        long expected = layout.headerBytes() + payload;
+        long expected = layout.headerBytes() + payload; // both below 2^62: no overflow
         String what = HeaderFields.dimsText(layout.dims()) + " " + layout.type().key()
                 + (layout.headerBytes() > 0 ? " after a " + layout.headerBytes() + "-byte header" : "");
         if (size < expected) {

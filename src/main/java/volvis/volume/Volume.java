@@ -13,6 +13,10 @@ import java.util.function.Function;
  * Derived data (min/max, histogram, gradients) is computed once, on first use, and cached.
  */
 public final class Volume {
+    /** The smallest and largest voxel size accepted along any axis (see {@link #spacingProblem}). */
+    public static final double MIN_SPACING = 1e-9;
+    public static final double MAX_SPACING = 1e9;
+
     private final String name;
     private final int dimX;
     private final int dimY;
@@ -82,10 +86,24 @@ public final class Volume {
             throw new IllegalArgumentException("spacing must have three entries");
         }
         for (double s : spacing) {
-            if (!(s > 0) || !Double.isFinite(s)) {
-                throw new IllegalArgumentException("spacing must be finite and > 0, got " + Arrays.toString(spacing));
+            String problem = spacingProblem(s);
+            if (problem != null) {
+                throw new IllegalArgumentException("spacing " + Arrays.toString(spacing) + ": " + problem);
             }
         }
+    }
+
+    /**
+     * Why {@code s} cannot be a voxel size, or null when it can: it must lie in
+     * [{@link #MIN_SPACING}, {@link #MAX_SPACING}]. The bounds keep every box extent, diagonal and gradient
+     * of a volume of up to 2³¹ voxels finite and normal in float and double; they span nanometres to
+     * thousands of kilometres in one unit, so no real data set is refused.
+     */
+    public static String spacingProblem(double s) {
+        if (s >= MIN_SPACING && s <= MAX_SPACING) {
+            return null;
+        }
+        return "expected a positive voxel size from 1e-9 to 1e9, got " + UserText.number(s);
     }
 
     /** The same voxels with another physical voxel size (shares the data and the cached derived data). */

@@ -55,23 +55,61 @@ public final class VolumeIO {
 
     /** Reads a volume with options (see {@link ReadOptions}); the format is chosen as by {@link #read(Path)}. */
     public static Volume read(Path file, ReadOptions options) throws IOException {
-        return switch (detectFormat(file)) {
+        return reading(file, () -> switch (detectFormat(file)) {
             case FLD -> FldReader.read(file);
             case RAW -> RawReader.readByName(file);
             case DAT -> DatReader.read(file);
             case METAIMAGE -> MetaImageReader.read(file, options);
             case NRRD -> NrrdReader.read(file);
-        };
+        });
     }
 
     /** Reads a headerless file with the given layout; the file must hold exactly the header and the voxels. */
     public static Volume readRaw(Path file, RawLayout layout) throws IOException {
-        requireFile(file);
-        return RawReader.read(file, layout);
+        return reading(file, () -> {
+            requireFile(file);
+            return RawReader.read(file, layout);
+        });
+    }
+
+    @FunctionalInterface
+    private interface FileRead<T> {
+        T run() throws IOException;
+    }
+
+    /**
+     * The one place where whatever reading {@code file} threw becomes a {@link VolumeFormatException}
+     * naming that file: the readers' own exceptions pass; a failed system call, a size that overflowed
+     * 64-bit arithmetic or a value a constructor refused is reported with the file it came from.
+     */
+    private static <T> T reading(Path file, FileRead<T> read) throws IOException {
+        try {
+            return read.run();
+        } catch (VolumeFormatException e) {
+            throw e;
+        } catch (IOException e) {
+            throw new VolumeFormatException(file, "cannot be read: " + systemMessage(e), e);
+        } catch (ArithmeticException e) {
+            throw new VolumeFormatException(file, "sizes or offsets in the header overflow 64-bit arithmetic", e);
+        } catch (IllegalArgumentException e) {
+            throw new VolumeFormatException(file, String.valueOf(e.getMessage()), e);
+        }
+    }
+
+    /** What the operating system said, without repeating the path it names. */
+    static String systemMessage(IOException e) {
+        if (e instanceof java.nio.file.FileSystemException f) {
+            return f.getReason() != null ? f.getReason() : e.getClass().getSimpleName().replace("Exception", "");
+        }
+        return e.getMessage() != null ? e.getMessage() : e.getClass().getSimpleName();
     }
 
     /** The format {@link #read} would use for this file. */
     public static VolumeFormat detectFormat(Path file) throws IOException {
+        return reading(file, () -> detect(file));
+    }
+
+    private static VolumeFormat detect(Path file) throws IOException {
         requireFile(file);
         byte[] head = HeaderFields.readPrefix(file, 512);
         String text = new String(head, StandardCharsets.ISO_8859_1);
@@ -155,8 +193,16 @@ public final class VolumeIO {
         h.append(String.format(Locale.ROOT, "min_ext=0 0 0%n"));
         h.append(String.format(Locale.ROOT, "max_ext=%s %s %s%n",
                 fmt(v.extent(0)), fmt(v.extent(1)), fmt(v.extent(2))));
+        try {
+            writeFldData(v, h.toString(), file);
+        } catch (IOException e) {
+            throw new IOException(file + ": cannot be written: " + systemMessage(e), e);
+        }
+    }
+
+    private static void writeFldData(Volume v, String header, Path file) throws IOException {
         try (OutputStream out = new BufferedOutputStream(Files.newOutputStream(file), 1 << 16)) {
-            out.write(h.toString().replace(System.lineSeparator(), "\n").getBytes(StandardCharsets.US_ASCII));
+            out.write(header.replace(System.lineSeparator(), "\n").getBytes(StandardCharsets.US_ASCII));
             out.write(0x0C);
             out.write(0x0C);
             int n = v.voxelCount();

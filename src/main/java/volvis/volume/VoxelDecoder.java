@@ -21,6 +21,7 @@ final class VoxelDecoder {
         if (payload.length() != (long) n * type.bytes()) {
             throw new IllegalArgumentException("payload of " + payload.length() + " bytes does not match " + n + " voxels");
         }
+        MemoryCheck.requireHeap(payload.file(), (long) n * type.target().bytesPerVoxel(), "its " + n + " voxels");
         int[] pos = {0};
         if (type == ElementType.UINT8) {
             byte[] out = new byte[n];
@@ -60,6 +61,12 @@ final class VoxelDecoder {
             }
         });
         VoxelType target = type.target();
+        double span = range[1] - range[0];
+        if (range[0] <= range[1] && (!Double.isFinite(span) || (span > 0 && span / target.maxValue() < Double.MIN_NORMAL))) {
+            throw new VolumeFormatException(payload.file(), "its " + type.label() + " values span " + range[0] + " .. "
+                    + range[1] + ", a range too " + (Double.isFinite(span) ? "narrow" : "wide") + " to map onto "
+                    + target.key() + " (original = stored * scale + offset)");
+        }
         ValueMapping mapping = chooseMapping(range[0], range[1], integral[0], target.maxValue());
         double inverseScale = 1 / mapping.scale();
         double offset = mapping.offset();

@@ -1,19 +1,14 @@
 package volvis.volume;
 
-import java.io.BufferedInputStream;
-import java.io.EOFException;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.nio.channels.Channels;
 import java.nio.channels.FileChannel;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardOpenOption;
-import java.util.zip.GZIPInputStream;
-import java.util.zip.Inflater;
-import java.util.zip.InflaterInputStream;
-import java.util.zip.ZipException;
 
 /**
  * Where a volume's sample bytes lie: a span of a file, or a zlib/gzip stream in a file. The bytes are
@@ -32,14 +27,17 @@ final class VoxelPayload {
 
     private final Path file;
     private final long offset;
+    private final long compressedEnd;
     private final long skipAfterInflate;
     private final long length;
     private final ByteOrder order;
     private final boolean compressed;
 
-    private VoxelPayload(Path file, long offset, long skipAfterInflate, long length, ByteOrder order, boolean compressed) {
+    private VoxelPayload(Path file, long offset, long compressedEnd, long skipAfterInflate, long length, ByteOrder order,
+                         boolean compressed) {
         this.file = file;
         this.offset = offset;
+        this.compressedEnd = compressedEnd;
         this.skipAfterInflate = skipAfterInflate;
         this.length = length;
         this.order = order;
@@ -47,8 +45,21 @@ final class VoxelPayload {
     }
 
     /** {@code length} bytes stored as they are at {@code offset}. */
-    static VoxelPayload stored(Path file, long offset, long length, ByteOrder order) {
-        return new VoxelPayload(file, offset, 0, length, order, false);
+    static VoxelPayload stored(Path file, long offset, long length, ByteOrder order) throws IOException {
+        checkSpan(file, offset, length);
+        return new VoxelPayload(file, offset, offset + length, 0, length, order, false);
+    }
+
+    /**
+     * The last guard before a reader allocates: the span must lie inside the file, whatever arithmetic the
+     * reader did on header fields to find it.
+     */
+    private static void checkSpan(Path file, long offset, long length) throws IOException {
+        long size = Files.size(file);
+        if (offset < 0 || length < 0 || offset > size || length > size - offset) {
+            throw new VolumeFormatException(file, "the header puts the data at bytes " + offset + " to " + offset
+                    + " + " + length + ", outside the file's " + size + " bytes");
+        }
     }
 
     /**
@@ -56,17 +67,24 @@ final class VoxelPayload {
      * inflating, {@code skip} bytes are dropped and then exactly {@code length} bytes must follow.
      */
     static VoxelPayload deflated(Path file, long offset, long end, long skip, long length, ByteOrder order,
-                                 String what) throws VolumeFormatException {
+                                 String what) throws IOException {
+        if (offset >= 0 && end >= offset) {
+            checkSpan(file, offset, end - offset);
+        }
         long compressedBytes = end - offset;
         if (compressedBytes <= 0) {
             throw new VolumeFormatException(file, "no compressed data after the header (" + what + ")");
         }
-        long needed = skip + length;
+        long needed = Math.addExact(skip, length);
         if (needed / MAX_DEFLATE_RATIO > compressedBytes + 64) {
             throw new VolumeFormatException(file, what + " need " + needed + " bytes, but " + compressedBytes
                     + " compressed bytes cannot inflate to that much (deflate expands at most " + MAX_DEFLATE_RATIO + ":1)");
         }
-        return new VoxelPayload(file, offset, skip, length, order, true);
+        return new VoxelPayload(file, offset, end, skip, length, order, true);
+    }
+
+    Path file() {
+        return file;
     }
 
     long length() {
@@ -75,11 +93,9 @@ final class VoxelPayload {
 
     /** Streams the payload in chunks of at most 1 MiB (a multiple of 8 bytes: whole elements), in its byte order. */
     void forEachChunk(ChunkConsumer consumer) throws IOException {
-        try (FileChannel ch = FileChannel.open(file, StandardOpenOption.READ)) {
-            ch.position(offset);
-            InputStream in = Channels.newInputStream(ch);
+        try (FileChannel ch = FileChannel.open(file, StandardOpenOption.READ).position(offset);
+             InputStream in = compressed ? new DeflateSpan(file, ch, compressedEnd) : Channels.newInputStream(ch)) {
             if (compressed) {
-                in = inflating(in);
                 skipFully(in, skipAfterInflate);
             }
             byte[] buf = new byte[(int) Math.min(CHUNK_BYTES, Math.max(length, 1))];
@@ -99,19 +115,7 @@ final class VoxelPayload {
                 throw new VolumeFormatException(file, "compressed data inflates to more than the "
                         + (skipAfterInflate + length) + " bytes the header describes (trailing data)");
             }
-        } catch (ZipException | EOFException e) {
-            throw new VolumeFormatException(file, "compressed data is corrupt or truncated: " + e.getMessage(), e);
         }
-    }
-
-    private InputStream inflating(InputStream raw) throws IOException {
-        BufferedInputStream in = new BufferedInputStream(raw, 1 << 16);
-        in.mark(2);
-        int b0 = in.read();
-        int b1 = in.read();
-        in.reset();
-        boolean gzip = b0 == 0x1F && b1 == 0x8B;
-        return gzip ? new GZIPInputStream(in, 1 << 16) : new InflaterInputStream(in, new Inflater(), 1 << 16);
     }
 
     private void skipFully(InputStream in, long n) throws IOException {

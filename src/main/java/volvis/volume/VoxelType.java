@@ -35,6 +35,6 @@ public enum VoxelType {
                 return t;
             }
         }
-        throw new IllegalArgumentException("unknown voxel type '" + key + "' (expected uint8 or uint16)");
+        throw new IllegalArgumentException("unknown voxel type " + UserText.quote(key) + " (expected uint8 or uint16)");
     }
 }
