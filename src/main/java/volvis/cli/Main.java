@@ -22,6 +22,7 @@ public final class Main {
     static final int OK = 0;
     static final int INTERNAL_ERROR = 1;
     static final int BAD_INPUT = 2;
+    /** A command stopped by Ctrl+C, as shells report SIGINT; it wrote nothing. */
     static final int INTERRUPTED = 130;
     /**
      * The longest message printed: a guard, since messages are written short (about 300 characters besides
@@ -95,9 +96,6 @@ public final class Main {
             err.println(oneLine("volvis" + (commandName == null ? "" : " " + commandName) + ": " + e.getMessage()));
             err.println("usage: volvis " + e.usage());
             return done(BAD_INPUT);
-        } catch (InterruptedByUser e) {
-            err.println(oneLine("volvis " + commandName + ": " + e.getMessage()));
-            return done(INTERRUPTED);
         } catch (IllegalArgumentException e) {
             err.println(oneLine("volvis: " + e.getMessage()));
             return done(BAD_INPUT);

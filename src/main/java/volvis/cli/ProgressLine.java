@@ -2,28 +2,32 @@ package volvis.cli;
 
 import java.io.PrintStream;
 import java.util.Locale;
-import volvis.render.RenderProgress;
+import java.util.function.DoubleSupplier;
 
 /**
- * A long frame's progress on stderr: once a frame has run {@link #FIRST_REPORT_MS} and looks like it
- * will take more than {@link #LONG_FRAME_MS} in all, a line every {@link #INTERVAL_MS} with the share
- * done and an estimate of the time left (from the rate so far), and one line when it is done. Short
- * frames print nothing.
+ * A long frame's progress on stderr: once a frame has run {@code firstReportMs} (2 s) and looks like it
+ * will take more than {@code longFrameMs} (5 s) in all, a line every {@code intervalMs} (5 s) with the
+ * share done and an estimate of the time left (from the rate so far), and one line when it is done.
+ * Short frames print nothing.
  */
 final class ProgressLine implements AutoCloseable {
-    static final long FIRST_REPORT_MS = 2_000;
-    static final long LONG_FRAME_MS = 5_000;
-    static final long INTERVAL_MS = 5_000;
+    /** When to speak, in milliseconds. */
+    record Timing(long firstReportMs, long longFrameMs, long intervalMs) {
+        static final Timing DEFAULT = new Timing(2_000, 5_000, 5_000);
+    }
 
-    private final RenderProgress progress;
+    private final DoubleSupplier progress;
+    private final Timing timing;
     private final PrintStream err;
     private final long start = System.nanoTime();
     private final Thread thread;
     private volatile boolean finished;
     private boolean printed;
 
-    ProgressLine(RenderProgress progress, PrintStream err) {
+    /** Watches {@code progress}, the fraction of the frame done (0..1). */
+    ProgressLine(DoubleSupplier progress, PrintStream err, Timing timing) {
         this.progress = progress;
+        this.timing = timing;
         this.err = err;
         this.thread = new Thread(this::watch, "volvis-progress");
         thread.setDaemon(true);
@@ -31,10 +35,10 @@ final class ProgressLine implements AutoCloseable {
     }
 
     private void watch() {
-        long next = FIRST_REPORT_MS;
+        long next = timing.firstReportMs();
         while (!finished) {
             try {
-                Thread.sleep(100);
+                Thread.sleep(Math.max(10, Math.min(100, timing.intervalMs() / 4)));
             } catch (InterruptedException e) {
                 return;
             }
@@ -42,10 +46,10 @@ final class ProgressLine implements AutoCloseable {
             if (elapsed < next || finished) {
                 continue;
             }
-            double done = progress.fraction();
-            if (done == 0 || elapsed / done > LONG_FRAME_MS) {
+            double done = progress.getAsDouble();
+            if (done == 0 || elapsed / done > timing.longFrameMs()) {
                 report(elapsed, done);
-                next = elapsed + INTERVAL_MS;
+                next = elapsed + timing.intervalMs();
             }
         }
     }
@@ -54,7 +58,7 @@ final class ProgressLine implements AutoCloseable {
         if (finished) {
             return;
         }
-        String left = done == 0 ? "no tile finished yet" : "about " + duration((long) (elapsed * (1 - done) / done)) + " left";
+        String left = done == 0 ? "no ray finished yet" : "about " + duration((long) (elapsed * (1 - done) / done)) + " left";
         err.println(String.format(Locale.ROOT, "volvis render: %.0f%% of the frame after %s, %s (Ctrl+C stops it)",
                 100 * done, duration(elapsed), left));
         printed = true;
@@ -80,7 +84,7 @@ final class ProgressLine implements AutoCloseable {
     public void close() {
         synchronized (this) {
             finished = true;
-            if (printed && progress.fraction() >= 1) {
+            if (printed && progress.getAsDouble() >= 1) {
                 err.println("volvis render: frame done in " + duration(elapsedMs()));
             }
         }

@@ -70,9 +70,10 @@ final class RenderCommand implements Command {
         }
 
         int[] frame;
-        try (Interruptible interruptible = new Interruptible()) {
+        Interruptible interruptible = new Interruptible();
+        try {
             RenderProgress progress = new RenderProgress();
-            try (ProgressLine line = new ProgressLine(progress, err)) {
+            try (ProgressLine line = new ProgressLine(progress::fraction, err, ProgressLine.Timing.DEFAULT)) {
                 frame = renderer.render(scene, options, interruptible::requested, progress);
             }
             if (repeat > 0) {
@@ -87,10 +88,14 @@ final class RenderCommand implements Command {
                 ImageFiles.writePng(frame, scene.width(), scene.height(), output);
             }
         } catch (CancellationException e) {
-            throw new InterruptedByUser("the render of " + sceneFile + " stopped" + (output == null ? ""
-                    : "; " + output + " was not written"));
+            // said before the shutdown that waits for this command goes on and ends the JVM
+            err.println("volvis render: interrupted: the render of " + sceneFile + " stopped"
+                    + (output == null ? "" : "; " + output + " was not written"));
+            return Main.INTERRUPTED;
         } catch (IllegalArgumentException e) { // the renderer refused the scene with this volume
             throw new SceneFormatException(sceneFile, e.getMessage(), e);
+        } finally {
+            interruptible.close();
         }
         return 0;
     }

@@ -128,7 +128,7 @@ public final class RaycastRenderer {
         FrameJob job = argb
                 ? new FrameJob(frame, columns, rows, block, cancelled, progress, new int[columns * rows], null)
                 : new FrameJob(frame, columns, rows, block, cancelled, progress, null, new double[3 * columns * rows]);
-        progress.start(job.tileCount());
+        progress.start((long) columns * rows);
         run(job, Math.min(options.threads(), job.tileCount()));
         if (job.cancelled.get()) {
             throw new CancellationException("render cancelled");
@@ -539,8 +539,8 @@ public final class RaycastRenderer {
                             coarse[3 * o + 2] = rgb[2];
                         }
                     }
+                    progress.raysDone(i1 - i0);
                 }
-                progress.tileDone();
             }
         }
     }

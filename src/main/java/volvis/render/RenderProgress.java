@@ -1,27 +1,28 @@
 package volvis.render;
 
-import java.util.concurrent.atomic.AtomicInteger;
+import java.util.concurrent.atomic.AtomicLong;
 
 /**
  * How far one frame has come, for a caller that shows progress on a long render: the renderer sets the
- * tile count when the frame starts and counts each finished tile; any thread may read the fraction.
+ * ray count when the frame starts and adds each finished row of a tile (a few dozen rays, so that even a
+ * one-tile frame of long rays moves); any thread may read the fraction.
  */
 public final class RenderProgress {
-    private volatile int tiles;
-    private final AtomicInteger done = new AtomicInteger();
+    private volatile long rays;
+    private final AtomicLong done = new AtomicLong();
 
-    void start(int tileCount) {
+    void start(long rayCount) {
         done.set(0);
-        tiles = tileCount;
+        rays = rayCount;
     }
 
-    void tileDone() {
-        done.incrementAndGet();
+    void raysDone(int count) {
+        done.addAndGet(count);
     }
 
-    /** The fraction of the frame's tiles finished, 0 before the frame's rays start. */
+    /** The fraction of the frame's rays traced, 0 before the frame's rays start. */
     public double fraction() {
-        int n = tiles;
+        long n = rays;
         return n == 0 ? 0 : Math.min(1, done.get() / (double) n);
     }
 }

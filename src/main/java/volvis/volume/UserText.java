@@ -16,12 +16,12 @@ public final class UserText {
     private UserText() {
     }
 
-    /** {@code 'text'} with control and non-ASCII characters escaped and at most {@link #MAX_QUOTED} characters shown. */
+    /** {@code 'text'} with control characters escaped and at most {@link #MAX_QUOTED} characters shown. */
     public static String quote(String text) {
         return "'" + shorten(text) + "'";
     }
 
-    /** {@code text} with control and non-ASCII characters escaped and at most {@link #MAX_QUOTED} characters shown. */
+    /** {@code text} with control characters escaped and at most {@link #MAX_QUOTED} characters shown. */
     public static String shorten(String text) {
         StringBuilder s = new StringBuilder();
         int shown = 0;
@@ -31,7 +31,7 @@ public final class UserText {
                 break;
             }
             char c = text.charAt(i);
-            if (c >= 0x20 && c < 0x7F) {
+            if (!Character.isISOControl(c) && !Character.isSurrogate(c)) {
                 s.append(c);
             } else {
                 s.append(c <= 0xFF ? String.format("\\x%02X", (int) c) : String.format("\\u%04X", (int) c));

@@ -86,7 +86,11 @@ public final class VolumeIO {
         try {
             return read.run();
         } catch (VolumeFormatException e) {
-            throw e;
+            if (e.file() == null || e.file().equals(file)) {
+                throw e;
+            }
+            // a problem of the data file a header names: the user opened the header
+            throw new VolumeFormatException(file, "data file " + e.getMessage(), e);
         } catch (IOException e) {
             throw new VolumeFormatException(file, "cannot be read: " + systemMessage(e), e);
         } catch (ArithmeticException e) {

@@ -24,13 +24,13 @@ import org.junit.jupiter.api.io.TempDir;
  *
  * <p>System properties: {@code fuzz.cases} (random cases, default 300), {@code fuzz.seed} (default 16),
  * {@code fuzz.timeout} (seconds per case, default 10), {@code fuzz.only} (comma-separated case ids such as
- * {@code F012,R0042}, to rerun those alone), {@code fuzz.maxHeapMb} (the heap bound, default 2048).
+ * {@code F012,R0042}, to rerun those alone), {@code fuzz.maxHeapMb} (the bound on the heap a case leaves reachable, default 512).
  */
 class BadInputFuzzTest {
     static final int CASES = Integer.getInteger("fuzz.cases", 300);
     static final long SEED = Long.getLong("fuzz.seed", 16L);
     static final Duration TIMEOUT = Duration.ofSeconds(Long.getLong("fuzz.timeout", 10L));
-    static final long MAX_HEAP_MB = Long.getLong("fuzz.maxHeapMb", 2048L);
+    static final long MAX_HEAP_MB = Long.getLong("fuzz.maxHeapMb", 512L);
     static final Set<String> ONLY = Arrays.stream(System.getProperty("fuzz.only", "").split(","))
             .map(String::trim).filter(s -> !s.isEmpty()).collect(Collectors.toSet());
 
@@ -53,7 +53,7 @@ class BadInputFuzzTest {
         System.out.println(summary(seconds));
         assertTrue(failures.isEmpty(), failures.size() + " of the fuzz cases (seed " + SEED + ") broke the promise:\n\n"
                 + String.join("\n\n", failures));
-        assertTrue(peakHeap < MAX_HEAP_MB << 20, "heap use reached " + (peakHeap >> 20) + " MB after " + peakHeapCase);
+        assertTrue(peakHeap < MAX_HEAP_MB << 20, "reachable heap reached " + (peakHeap >> 20) + " MB after " + peakHeapCase);
     }
 
     /** The fixed cases (F...) and the random ones (R...), in run order. */
@@ -100,12 +100,26 @@ class BadInputFuzzTest {
         if (!broken.isEmpty()) {
             failures.add(report(id, c, run, broken));
         }
-        Runtime rt = Runtime.getRuntime();
-        long used = rt.totalMemory() - rt.freeMemory();
+        long used = retainedHeap();
         if (used > peakHeap) {
             peakHeap = used;
             peakHeapCase = id + " (" + c.description() + ")";
         }
+    }
+
+    /**
+     * The heap a case left in use: what is still reachable once garbage is collected (collected only when the
+     * heap holds more than 256 MB, so most cases cost no collection). A case that keeps memory after it
+     * ended, or a reader that held on to a huge allocation, shows here.
+     */
+    private static long retainedHeap() {
+        Runtime rt = Runtime.getRuntime();
+        long used = rt.totalMemory() - rt.freeMemory();
+        if (used > 256L << 20) {
+            System.gc();
+            used = rt.totalMemory() - rt.freeMemory();
+        }
+        return used;
     }
 
     private static String report(String id, CliCase c, CliRun run, List<String> broken) {

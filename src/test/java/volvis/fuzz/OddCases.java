@@ -337,9 +337,10 @@ final class OddCases {
 
     private static List<CaseMaker> scenes() {
         return List.of(
-                scene("step 1e-300", "step", false, "step", "1e-300"),
-                scene("step 1e-320", "step", false, "step", "1e-320"),
-                scene("step 1e-5", "step", false, "step", "1e-5"),
+                scene("step 1e-300", "step", true, "step", "1e-300"),
+                scene("step 1e-320", "step", true, "step", "1e-320"),
+                scene("step 1e-6 (2.6e7 samples a ray)", "step", true, "step", "1e-6"),
+                scene("step 1e-3 (a long but legitimate render)", "step", false, "step", "1e-3"),
                 scene("spacing [1e308, 1e308, 1e308]", "spacing", false, "spacing", "[1e308, 1e308, 1e308]"),
                 scene("spacing [1e-300, 1e-300, 1e-300]", "spacing", false, "spacing", "[1e-300, 1e-300, 1e-300]"),
                 (dir, tag) -> {

@@ -18,8 +18,16 @@ import java.util.concurrent.TimeUnit;
 record PeakRss(int status, long peakKb, String err, long millis) {
 
     static PeakRss run(List<String> args, Path dir, long timeoutSeconds) throws IOException, InterruptedException {
-        List<String> command = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
-                "-cp", classPath(), "volvis.cli.Main"));
+        return run(List.of(), args, dir, timeoutSeconds);
+    }
+
+    /** As {@link #run(List, Path, long)} with options for the JVM (such as {@code -Xmx256m}). */
+    static PeakRss run(List<String> jvmOptions, List<String> args, Path dir, long timeoutSeconds)
+            throws IOException, InterruptedException {
+        List<String> command = new ArrayList<>();
+        command.add(Path.of(System.getProperty("java.home"), "bin", "java").toString());
+        command.addAll(jvmOptions);
+        command.addAll(List.of("-cp", classPath(), "volvis.cli.Main"));
         command.addAll(args);
         Path errFile = dir.resolve("stderr.txt");
         Process p = new ProcessBuilder(command).directory(dir.toFile()).redirectOutput(ProcessBuilder.Redirect.DISCARD)

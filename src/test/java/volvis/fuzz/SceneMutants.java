@@ -26,7 +26,7 @@ final class SceneMutants {
     static final int SIDE = 16;
 
     private static final List<String> NUMBERS = List.of("0", "-1", "-0", "1e308", "-1e308", "1e-300", "1e-320",
-            "4.9e-324", "1e400", "-1e400", "123456789012345678901234567890", "0.5", "2", "1e-5", "16384", "16385",
+            "4.9e-324", "1e400", "-1e400", "123456789012345678901234567890", "0.5", "2", "1e-7", "16384", "16385",
             "-16384", "2147483648", "1.0000000000000002", "1.5");
     private static final List<String> NOT_JSON_NUMBERS = List.of("NaN", "Infinity", "-Infinity", "01", "-", ".5",
             "1.", "+1", "0x10", "1e", "--1");

@@ -1,10 +1,12 @@
 package volvis.fuzz;
 
+import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import com.google.gson.JsonArray;
 import com.google.gson.JsonObject;
 import com.google.gson.JsonParser;
+import java.io.RandomAccessFile;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -47,10 +49,10 @@ class SubprocessMemoryTest {
                 List.of("render", bigScene.toString(), "-o", png.toString()));
 
         JsonObject tiny = base.deepCopy();
-        tiny.addProperty("step", 1e-5);
+        tiny.addProperty("step", 1e-300);
         Path tinyScene = tmp.resolve("tiny_step.json");
         Files.writeString(tinyScene, JsonTree.text(tiny, null));
-        cases.put("render a scene with step 1e-5", List.of("render", tinyScene.toString(), "-o", png.toString()));
+        cases.put("render a scene with step 1e-300", List.of("render", tinyScene.toString(), "-o", png.toString()));
 
         Path fld = tmp.resolve("claims_1024cubed.fld");
         Files.write(fld, Voxels.concat(("# AVS field file\nndim=3\ndim1=1024\ndim2=1024\ndim3=1024\nnspace=3\nveclen=1\n"
@@ -75,5 +77,20 @@ class SubprocessMemoryTest {
         }
         assertTrue(failures.isEmpty(), "subprocess cases broke the promise (exit 0/2, peak RSS < 1.5 GB):\n"
                 + String.join("\n", failures));
+    }
+
+    @Test
+    void aVolumeLargerThanTheHeapIsRefusedBeforeItIsRead(@TempDir Path tmp) throws Exception {
+        Path raw = tmp.resolve("big_512x512x512_uint16.raw");
+        try (RandomAccessFile f = new RandomAccessFile(raw.toFile(), "rw")) {
+            f.setLength(512L * 512 * 512 * 2); // sparse: 256 MiB that take no disk
+        }
+        PeakRss r = PeakRss.run(List.of("-Xmx128m"), List.of("info", raw.toString()), tmp, TIMEOUT_S);
+        String err = r.err().strip();
+        assertEquals(2, r.status(), err);
+        assertTrue(err.contains(raw.toString()) && err.contains("too large for this Java heap") && err.contains("256 MiB")
+                && err.contains("JAVA_OPTS=-Xmx"), err);
+        assertTrue(!err.contains("OutOfMemoryError") && !err.contains("internal error") && err.lines().count() == 1, err);
+        assertTrue(r.peakKb() < 256 * 1024, "peak RSS " + (r.peakKb() >> 10) + " MB: the voxels were allocated");
     }
 }
