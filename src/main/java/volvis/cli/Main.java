@@ -91,6 +91,10 @@ public final class Main {
                         + ") nor an existing file; run 'volvis help' for usage");
                 return done(BAD_INPUT);
             }
+            if (Files.isDirectory(Path.of(first))) {
+                err.println("volvis: '" + first + "' is a folder; give a volume or a .json scene file");
+                return done(BAD_INPUT);
+            }
             return launcher.open(tokens, out, err);
         } catch (UsageException e) {
             err.println(oneLine("volvis" + (commandName == null ? "" : " " + commandName) + ": " + e.getMessage()));

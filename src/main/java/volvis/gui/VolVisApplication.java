@@ -165,6 +165,21 @@ public final class VolVisApplication {
                 : openVolume(file);
     }
 
+    /** After a failed load the status line says so (the error dialog says why); what was shown stays. */
+    private CompletableFuture<VolumeLoader.Loaded> reportFailure(CompletableFuture<VolumeLoader.Loaded> load, Path file) {
+        return load.whenComplete((l, e) -> {
+            if (e != null) {
+                SwingUtilities.invokeLater(() -> status.setText("Not loaded: " + file.getFileName()
+                        + (state.volume() == null ? "" : "; still showing " + state.volume().name())));
+            }
+        });
+    }
+
+    /** The status line's text (for tests). */
+    String statusText() {
+        return status.getText();
+    }
+
     public CompletableFuture<VolumeLoader.Loaded> openVolume(Path file) {
         Optional<RawLayout> layout = Optional.empty();
         if (VolumeLoader.needsLayout(file)) {
@@ -184,7 +199,7 @@ public final class VolVisApplication {
         java.util.function.Function<Volume, Scene> sceneFor =
                 v -> SceneDefaults.forVolume(v, file, previous, d.width, d.height);
         Optional<RawLayout> chosen = layout;
-        return loader.loadVolume(file, layout, sceneFor).thenApply(this::loaded).exceptionallyCompose(e -> {
+        return reportFailure(loader.loadVolume(file, layout, sceneFor).thenApply(this::loaded).exceptionallyCompose(e -> {
             Throwable cause = e instanceof java.util.concurrent.CompletionException && e.getCause() != null
                     ? e.getCause() : e;
             if (cause instanceof ChannelCountMismatchException mismatch) {
@@ -192,10 +207,9 @@ public final class VolVisApplication {
                     return loader.loadVolume(file, chosen, VolumeIO.ReadOptions.singleChannel(), sceneFor)
                             .thenApply(this::loaded);
                 }
-                status.setText("Not loaded: " + file.getFileName());
             }
             return CompletableFuture.failedFuture(cause);
-        });
+        }), file);
     }
 
     /** The header contradicts its data but one channel fits exactly: ask whether to read it so. */
@@ -212,11 +226,11 @@ public final class VolVisApplication {
 
     public CompletableFuture<VolumeLoader.Loaded> openScene(Path file) {
         status.setText("Loading scene " + file.getFileName() + "…");
-        return loader.loadScene(file).thenApply(l -> {
+        return reportFailure(loader.loadScene(file).thenApply(l -> {
             renderPanel.setViewSize(l.scene().width(), l.scene().height());
             frame.pack();
             return loaded(l);
-        });
+        }), file);
     }
 
     private VolumeLoader.Loaded loaded(VolumeLoader.Loaded l) {

@@ -136,9 +136,10 @@ final class MetaImageReader {
                 nl++;
             }
             lineNo++;
-            String line = new String(b, start, nl - start, StandardCharsets.ISO_8859_1).trim();
+            String raw = new String(b, start, nl - start, StandardCharsets.ISO_8859_1);
             start = nl + 1;
-            HeaderFields.requireTextLine(file, lineNo, line);
+            HeaderFields.requireTextLine(file, lineNo, raw);
+            String line = raw.trim();
             if (line.isEmpty()) {
                 continue;
             }

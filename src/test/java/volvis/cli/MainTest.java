@@ -25,6 +25,20 @@ class MainTest {
     }
 
     @Test
+    void anEmptyArgumentOrAFolderOpensNothing() {
+        assertBadInput(CliResult.run(""), "an empty argument is neither a command nor a file");
+        assertBadInput(CliResult.run(dir.toString()), dir + "' is a folder");
+    }
+
+    @Test
+    void aMessageFarTooLongIsCutToOneLine() {
+        String cut = Main.oneLine("x: " + "y".repeat(2_000) + "\nsecond line");
+        assertEquals(Main.MAX_MESSAGE, cut.length());
+        assertTrue(cut.startsWith("x: yyy") && cut.endsWith("…") && !cut.contains("\n"), cut);
+        assertEquals("a b", Main.oneLine("a\n\tb"));
+    }
+
+    @Test
     void helpListsEveryCommandOnStdout() {
         CliResult r = CliResult.run("help");
         assertEquals(Main.OK, r.status(), r.toString());
@@ -108,9 +122,10 @@ class MainTest {
     }
 
     @Test
-    void anInternalFailureIsExitOneWithoutAStackTrace() {
+    void anInternalFailureIsExitOneWithoutAStackTrace() throws Exception {
         AppLauncher failing = new AppLauncher(AppLauncherTest.ThrowingApplication.class.getName(), () -> false);
-        Path file = dir;  // any existing path will do: the fake application fails before reading it
+        // any existing file will do: the fake application fails before reading it
+        Path file = java.nio.file.Files.writeString(dir.resolve("any.fld"), "");
         CliResult r = capture(failing, file.toString());
         assertEquals(Main.INTERNAL_ERROR, r.status(), r.toString());
         assertTrue(r.err().contains("internal error"), r.toString());

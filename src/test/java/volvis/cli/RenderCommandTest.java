@@ -54,6 +54,37 @@ class RenderCommandTest {
     }
 
     @Test
+    void outputsThatCannotBeAPngFileAreRefusedBeforeRendering() throws Exception {
+        Path file = scene("{\"volume\": \"ramp.fld\"}");
+        assertBadInput(CliResult.run("render", file.toString(), "-o", "/"), "must end in .png, got /");
+        Path folder = Files.createDirectories(dir.resolve("folder.png"));
+        assertBadInput(CliResult.run("render", file.toString(), "-o", folder.toString()), folder + " is a folder");
+    }
+
+    @Test
+    void aStepThatWouldMakeARayEndlessIsBadInputNamingTheSceneAndTheKey() throws Exception {
+        writeRampVolume();
+        Path file = scene("{\"volume\": \"ramp.fld\", \"mode\": \"mip\", \"step\": 1e-300}");
+        Path png = dir.resolve("a.png");
+        assertBadInput(CliResult.run("render", file.toString(), "-o", png.toString()), file + ": 'step' 1e-300 gives up to",
+                "use a step of at least");
+        assertFalse(Files.exists(png));
+    }
+
+    @Test
+    void aFailedWriteNamesTheOutputAndLeavesNoPartialFile() throws Exception {
+        writeRampVolume();
+        Path file = scene("{\"volume\": \"ramp.fld\", \"mode\": \"mip\", \"image\": [4, 4]}");
+        Path full = Path.of("/dev/full");
+        org.junit.jupiter.api.Assumptions.assumeTrue(Files.exists(full), "no /dev/full here");
+        Path png = Files.createSymbolicLink(dir.resolve("full.png"), full);
+        assertBadInput(CliResult.run("render", file.toString(), "-o", png.toString()), png + ": cannot be written:");
+        try (var listing = Files.list(dir)) {
+            assertTrue(listing.noneMatch(p -> p.getFileName().toString().endsWith(".part")), "no partial file is left");
+        }
+    }
+
+    @Test
     void aMissingSceneFileIsBadInput() {
         Path missing = dir.resolve("none.json");
         assertBadInput(CliResult.run("render", missing.toString(), "-o", dir.resolve("a.png").toString()),

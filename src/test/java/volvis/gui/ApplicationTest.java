@@ -193,7 +193,7 @@ class ApplicationTest {
         waitFor("the error dialog", () -> GuiTestSupport.visibleDialog() != null);
         JDialog dialog = onEdt(GuiTestSupport::visibleDialog);
         assertNotNull(dialog);
-        String text = onEdt(() -> findText(dialog));
+        String text = onEdt(() -> GuiTestSupport.text(dialog));
         assertTrue(text.contains("broken.fld"), "the dialog names the file: " + text);
         runOnEdt(dialog::dispose);
         waitFor("the load to finish", load::isDone);
@@ -211,7 +211,7 @@ class ApplicationTest {
         CompletableFuture<VolumeLoader.Loaded> load = onEdt(() -> app.openVolume(teddy));
         waitFor("the question", () -> GuiTestSupport.visibleDialog() != null);
         JDialog dialog = onEdt(GuiTestSupport::visibleDialog);
-        String text = onEdt(() -> findText(dialog));
+        String text = onEdt(() -> GuiTestSupport.text(dialog));
         assertTrue(text.contains("ElementNumberOfChannels = 4") && text.contains("one channel"), text);
         runOnEdt(() -> findButton(dialog, "Yes").doClick());
         VolumeLoader.Loaded loaded = load.get(GuiTestSupport.TIMEOUT_MS, TimeUnit.MILLISECONDS);
@@ -328,20 +328,5 @@ class ApplicationTest {
             }
         }
         return null;
-    }
-
-    private static String findText(java.awt.Container c) {
-        StringBuilder sb = new StringBuilder();
-        for (java.awt.Component child : c.getComponents()) {
-            if (child instanceof javax.swing.JLabel l && l.getText() != null) {
-                sb.append(l.getText()).append(' ');
-            } else if (child instanceof javax.swing.text.JTextComponent t) {
-                sb.append(t.getText()).append(' ');
-            }
-            if (child instanceof java.awt.Container inner) {
-                sb.append(findText(inner));
-            }
-        }
-        return sb.toString();
     }
 }

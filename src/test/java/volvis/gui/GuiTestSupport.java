@@ -87,4 +87,20 @@ final class GuiTestSupport {
             runOnEdt(app::quit);
         }
     }
+
+    /** The text of every label and text component in {@code c} (a dialog's message), depth first. */
+    static String text(java.awt.Container c) {
+        StringBuilder sb = new StringBuilder();
+        for (java.awt.Component child : c.getComponents()) {
+            if (child instanceof javax.swing.JLabel l && l.getText() != null) {
+                sb.append(l.getText()).append(' ');
+            } else if (child instanceof javax.swing.text.JTextComponent t) {
+                sb.append(t.getText()).append(' ');
+            }
+            if (child instanceof java.awt.Container inner) {
+                sb.append(text(inner));
+            }
+        }
+        return sb.toString();
+    }
 }

@@ -71,6 +71,40 @@ class RaycastRendererTest {
     }
 
     @Test
+    void aStepGivingOneRayMoreThanTheSampleBudgetIsRefusedNamingTheKey() {
+        Volume v = bytes(5, 5, 5, (i, j, k) -> i + j + k); // box diagonal 4·√3
+        double diagonal = 4 * Math.sqrt(3);
+        double atBudget = diagonal / (RaycastRenderer.MAX_SAMPLES_PER_RAY - 1);
+        RaycastRenderer r = new RaycastRenderer(v);
+        for (double step : new double[] {1e-300, 4.9e-324, atBudget / 2}) {
+            Scene s = scene(Mode.MIP, 2, 2).step(step).build();
+            UnrenderableSceneException e = assertThrows(UnrenderableSceneException.class, () -> r.render(s, exact()));
+            assertEquals("step", e.key());
+            assertTrue(e.getMessage().startsWith("'step' ") && e.getMessage().contains("at most 16777216 are allowed"),
+                    e.getMessage());
+        }
+        // the interactive step multiplier counts: a coarser step takes fewer samples
+        Scene coarse = scene(Mode.MIP, 1, 1).step(atBudget / 2).build();
+        RaycastRenderer.checkRayWork(coarse, v, new RenderOptions(2, 1, false, 1, 1));
+        // the default step is the smallest spacing; the slicer takes one sample a ray whatever the step
+        Scene thin = scene(Mode.MIP, 2, 2).spacing(new double[] {1e9, 1e9, 1e-9}).build();
+        UnrenderableSceneException e = assertThrows(UnrenderableSceneException.class, () -> r.render(thin, exact()));
+        assertTrue(e.getMessage().contains("(the default: the smallest spacing)"), e.getMessage());
+        r.render(scene(Mode.SLICER, 2, 2).step(1e-300).build(), exact());
+    }
+
+    @Test
+    void progressCountsEveryRayOfTheFrame() {
+        RaycastRenderer r = new RaycastRenderer(WAVES);
+        RenderProgress progress = new RenderProgress();
+        assertEquals(0, progress.fraction());
+        r.render(compositeScene(70, 45), RaycastRendererFixtures.threads(2), () -> false, progress);
+        assertEquals(1.0, progress.fraction());
+        r.render(compositeScene(70, 45), new RenderOptions(1, 3, false, 1, 2), () -> false, progress);
+        assertEquals(1.0, progress.fraction(), "a frame of 3×3 blocks counts its rays, one a block");
+    }
+
+    @Test
     void volumesThinnerThanTwoVoxelsAreAClearError() {
         for (int[] dims : new int[][] {{1, 1, 8}, {1, 5, 5}, {5, 5, 1}}) {
             Volume thin = bytes(dims[0], dims[1], dims[2], (i, j, k) -> 7);

@@ -1,10 +1,15 @@
 package volvis.render;
 
+import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.io.IOException;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.stream.Stream;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
@@ -90,7 +95,35 @@ class SceneIOErrorsTest {
                 bad("{" + V + "'step': 1} {}", "unexpected text after the closing '}'"),
                 bad("[{" + V + "'step': 1}]", "must hold one JSON object", "found an array"),
                 bad("{" + V + "'step': 1", "the JSON ends too early"),
-                bad("  ", "the file is empty"));
+                bad("  ", "the file is empty"),
+                bad("{" + V + "'spacing': [1, 1e308, 1]}", "'spacing[1]': expected a positive voxel size from 1e-9 to 1e9",
+                        "got 1e+308"),
+                bad("{" + V + "'spacing': [1e-300, 1, 1]}", "'spacing[0]'", "got 1e-300"),
+                bad("{" + V + "'spacing': [1, 1, 1e-320]}", "'spacing[2]'", "got 1e-320"),
+                bad("{" + V + "'mode': '" + "mip".repeat(10_000) + "'}", "unknown mode 'mipmipmip", "…' (expected slicer"),
+                bad("{" + V + "'" + "k".repeat(5_000) + "': 1}", "unknown key 'kkkk", "…' at top level"),
+                bad("{" + V + "'shading': {'model': 'ph\\u0001ong'}}", "unknown shading model 'ph\\x01ong'"));
+    }
+
+    @Test
+    void aSceneFileMustBeARegularFileOfAtMostFourMegabytes(@TempDir Path dir) throws IOException {
+        Path huge = Files.writeString(dir.resolve("huge.json"), "{\"volume\": \"v.raw\", \"x\": \""
+                + "a".repeat(SceneIO.MAX_FILE_BYTES) + "\"}");
+        assertMessage(huge, huge + ": larger than the 4 MiB a scene file may have (" + Files.size(huge) + " bytes)");
+        assertMessage(dir, dir + ": is a folder, not a scene file");
+        Path devZero = Path.of("/dev/zero");
+        if (Files.exists(devZero)) {
+            assertMessage(devZero, "/dev/zero: not a regular file (a device, a FIFO or a socket)");
+        }
+        Path exact = Files.writeString(dir.resolve("exact.json"), "{\"volume\": \"v.raw\"}"
+                + " ".repeat(SceneIO.MAX_FILE_BYTES - 19));
+        assertEquals(SceneIO.MAX_FILE_BYTES, Files.size(exact));
+        assertEquals("v.raw", SceneIO.read(exact).volume().getFileName().toString(), "a file of exactly the limit is read");
+    }
+
+    private static void assertMessage(Path file, String expected) {
+        SceneFormatException e = assertThrows(SceneFormatException.class, () -> SceneIO.read(file));
+        assertTrue(e.getMessage().startsWith(expected), e.getMessage());
     }
 
     @ParameterizedTest

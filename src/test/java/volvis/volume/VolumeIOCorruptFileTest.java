@@ -185,6 +185,55 @@ class VolumeIOCorruptFileTest {
                 write(d, "few.raw", ascii("one line\n"), u8(60));
                 return write(d, "few.nhdr", ascii(NRRD_U8.strip() + "\nline skip: 3\ndata file: few.raw\n"));
             }, "'line skip'", "only 1 lines", "expected 3"),
+            // issue 16: what a lenient reader would have guessed, and arithmetic on hostile numbers
+            bad("fld max_ext below min_ext", d -> write(d, "flip.fld", ascii(FLD_OK + "min_ext=0 0 0\nmax_ext=4 -3 2\n"),
+                    FF, u8(60)), "'max_ext'", "axis 2", "expected max_ext > min_ext", "got -3 < 0"),
+            bad("fld extents overflowing to a huge spacing", d -> write(d, "wide.fld", ascii(FLD_OK
+                    + "min_ext=-1e308 0 0\nmax_ext=1e308 3 2\n"), FF, u8(60)), "'max_ext'", "axis 1 spacing", "1e-9 to 1e9"),
+            bad("fld subnormal spacing", d -> write(d, "tiny.fld", ascii(FLD_OK + "min_ext=0 0 0\nmax_ext=4e-320 3 2\n"),
+                    FF, u8(60)), "'max_ext'", "1e-9 to 1e9", "got 1e-320"),
+            bad("fld hex float", d -> write(d, "hex.fld", ascii(FLD_OK + "min_ext=0 0 0\nmax_ext=0x1p2 3 2\n"), FF, u8(60)),
+                    "'max_ext'", "expected a finite decimal number", "'0x1p2'"),
+            bad("fld Java float suffix", d -> write(d, "suffix.fld", ascii(FLD_OK + "min_ext=0 0 0\nmax_ext=4d 3 2\n"), FF,
+                    u8(60)), "expected a finite decimal number", "'4d'"),
+            bad("fld binary line", d -> write(d, "binary.fld", ascii("# AVS field file\nndim=3\u0001\u0002\n"), FF, u8(60)),
+                    "line 2 holds the control character 0x01"),
+            bad("fld line of 100 KB", d -> write(d, "long.fld", ascii("# AVS field file\n# " + "x".repeat(60_000) + "\n"),
+                    FF, u8(60)), "line 2 has 60002 characters"),
+            bad("mha binary line", d -> write(d, "binary.mha", new byte[] {1, 2, '=', 3, '\n'}, ascii(MHA), u8(60)),
+                    "line 1 holds the control character 0x01"),
+            bad("mha spacing 1e308", d -> write(d, "huge.mha", ascii("ElementSpacing = 1 1e308 1\n" + MHA), u8(60)),
+                    "'ElementSpacing'", "axis 2 spacing", "got 1e+308"),
+            bad("mha HeaderSize near 2^63", d -> write(d, "skip.mha", ascii(MHA.replace("ElementDataFile",
+                    "HeaderSize = 9223372036854775000\nElementDataFile")), u8(60)), "truncated", "holds 0"),
+            bad("mha compressed HeaderSize near 2^63", d -> write(d, "zskip.mha", ascii("CompressedData = True\n"
+                    + MHA.replace("ElementDataFile", "HeaderSize = 9223372036854775000\nElementDataFile")), zlib(u8(60))),
+                    "'HeaderSize'", "9223372036854775000 bytes to skip"),
+            bad("mhd field after ElementDataFile", d -> {
+                write(d, "after.raw", u8(60));
+                return write(d, "after.mhd", ascii(MHA.replace("LOCAL", "after.raw") + "ElementSpacing = 2 2 2\n"));
+            }, "line 5", "'ElementSpacing = 2 2 2' after ElementDataFile (line 4)"),
+            bad("nrrd unknown version", d -> write(d, "future.nrrd", ascii(NRRD_U8.replace("NRRD0004", "NRRD0009")), u8(60)),
+                    "expected the magic 'NRRD0001'..'NRRD0005'"),
+            bad("nrrd bytes after the gzip stream", d -> write(d, "after.nrrd", ascii(NRRD_U8.replace("raw", "gzip")),
+                    gzip(u8(60)), u8(5)), "5 bytes after the end of the compressed stream"),
+            bad("nrrd second gzip member", d -> write(d, "twice.nrrd", ascii(NRRD_U8.replace("raw", "gzip")),
+                    gzip(u8(60)), gzip(u8(60))), "bytes after the end of the compressed stream"),
+            bad("nrrd gzip with a wrong CRC", d -> {
+                byte[] z = gzip(u8(60));
+                z[z.length - 8] ^= 1;
+                return write(d, "crc.nrrd", ascii(NRRD_U8.replace("raw", "gzip")), z);
+            }, "CRC-32 or length does not match"),
+            bad("nrrd space direction overflowing", d -> write(d, "far.nrrd", ascii(NRRD_U8.replace("\n\n",
+                    "\nspace dimension: 3\nspace directions: (1e200,0,0) (0,1,0) (0,0,1)\n\n")), u8(60)),
+                    "'space directions'", "axis 1 spacing", "got Infinity"),
+            bad("nrrd hex spacing", d -> write(d, "hex.nrrd", ascii(NRRD_U8.replace("\n\n", "\nspacings: 1 0x1p1 1\n\n")),
+                    u8(60)), "'spacings'", "'0x1p1'"),
+            bad("nhdr data file error names the header", d -> {
+                write(d, "short.raw", u8(59));
+                return write(d, "short.nhdr", ascii(NRRD_U8.strip() + "\ndata file: short.raw\n"));
+            }, "truncated", "short.raw holds 59"),
+            bad("raw name with four sizes", d -> write(d, "v_5x4x3x2.raw", u8(120)), "names 4 dimensions", "'5x4x3x2'"),
             // detection
             bad("unknown format", d -> write(d, "mystery.xyz", u8(61)), "unknown format", ".fld"),
             bad("missing file", d -> d.resolve("absent.fld"), "file not found")
