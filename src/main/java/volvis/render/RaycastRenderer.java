@@ -86,7 +86,7 @@ public final class RaycastRenderer {
 
     /**
      * Renders {@code scene} as {@link #render(Scene, RenderOptions, BooleanSupplier)} does, counting finished
-     * tiles in {@code progress}.
+     * tiles in {@code progress} (which reads the tile counter: no work in the ray loop).
      *
      * @throws UnrenderableSceneException when one ray would take more than {@link #MAX_SAMPLES_PER_RAY} samples
      */
@@ -126,13 +126,15 @@ public final class RaycastRenderer {
         int columns = ceilDiv(scene.width(), block);
         int rows = ceilDiv(scene.height(), block);
         FrameJob job = argb
-                ? new FrameJob(frame, columns, rows, block, cancelled, progress, new int[columns * rows], null)
-                : new FrameJob(frame, columns, rows, block, cancelled, progress, null, new double[3 * columns * rows]);
-        progress.start((long) columns * rows);
-        run(job, Math.min(options.threads(), job.tileCount()));
+                ? new FrameJob(frame, columns, rows, block, cancelled, new int[columns * rows], null)
+                : new FrameJob(frame, columns, rows, block, cancelled, null, new double[3 * columns * rows]);
+        int workers = Math.min(options.threads(), job.tileCount());
+        progress.start(job.nextTile::get, job.tileCount(), workers);
+        run(job, workers);
         if (job.cancelled.get()) {
             throw new CancellationException("render cancelled");
         }
+        progress.finish();
         return job;
     }
 
@@ -470,7 +472,6 @@ public final class RaycastRenderer {
         final int rows;
         final int block;
         final BooleanSupplier cancelledBySupplier;
-        final RenderProgress progress;
         final int[] pixels;
         final double[] coarse;
         final AtomicInteger nextTile = new AtomicInteger();
@@ -479,14 +480,12 @@ public final class RaycastRenderer {
         final int tilesAcross;
         final int tile;
 
-        FrameJob(Frame frame, int columns, int rows, int block, BooleanSupplier cancelled, RenderProgress progress,
-                 int[] pixels, double[] coarse) {
+        FrameJob(Frame frame, int columns, int rows, int block, BooleanSupplier cancelled, int[] pixels, double[] coarse) {
             this.frame = frame;
             this.columns = columns;
             this.rows = rows;
             this.block = block;
             this.cancelledBySupplier = cancelled;
-            this.progress = progress;
             this.pixels = pixels;
             this.coarse = coarse;
             // TILE pixels whatever the block, so that a block frame has as many tiles to balance as a full one
@@ -539,7 +538,6 @@ public final class RaycastRenderer {
                             coarse[3 * o + 2] = rgb[2];
                         }
                     }
-                    progress.raysDone(i1 - i0);
                 }
             }
         }

@@ -1,28 +1,39 @@
 package volvis.render;
 
-import java.util.concurrent.atomic.AtomicLong;
+import java.util.function.IntSupplier;
 
 /**
- * How far one frame has come, for a caller that shows progress on a long render: the renderer sets the
- * ray count when the frame starts and adds each finished row of a tile (a few dozen rays, so that even a
- * one-tile frame of long rays moves); any thread may read the fraction.
+ * How far one frame has come, for a caller that shows progress on a long render. It reads the tile
+ * counter the workers take their tiles from, so the ray loop does no bookkeeping for it: tiles taken
+ * less those the workers may still be on count as done. Any thread may read the fraction.
  */
 public final class RenderProgress {
-    private volatile long rays;
-    private final AtomicLong done = new AtomicLong();
+    private volatile IntSupplier tilesTaken = () -> 0;
+    private volatile int tiles;
+    private volatile int workers;
+    private volatile boolean finished;
 
-    void start(long rayCount) {
-        done.set(0);
-        rays = rayCount;
+    void start(IntSupplier tilesTaken, int tiles, int workers) {
+        this.finished = false;
+        this.workers = workers;
+        this.tiles = tiles;
+        this.tilesTaken = tilesTaken;
     }
 
-    void raysDone(int count) {
-        done.addAndGet(count);
+    void finish() {
+        finished = true;
     }
 
-    /** The fraction of the frame's rays traced, 0 before the frame's rays start. */
+    /** The fraction of the frame done (by whole tiles, a lower bound while it runs), 0 before it starts. */
     public double fraction() {
-        long n = rays;
-        return n == 0 ? 0 : Math.min(1, done.get() / (double) n);
+        if (finished) {
+            return 1;
+        }
+        int n = tiles;
+        if (n == 0) {
+            return 0;
+        }
+        int done = Math.min(tilesTaken.getAsInt(), n) - workers;
+        return Math.max(0, done) / (double) n;
     }
 }
