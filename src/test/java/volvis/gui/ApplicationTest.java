@@ -37,23 +37,13 @@ import volvis.volume.VolumeIO;
  * against headless renders, scene saving and a corrupt file.
  */
 class ApplicationTest {
-    private static final Path DATASET = Path.of("..", "shared", "datasets", "real", "ct_vtk_headsq_64x64x93_uint16.fld");
+    private static final Path DATASET = GuiTestSupport.HEAD_CT;
 
     private VolVisApplication app;
 
     @BeforeEach
     void start() throws Exception {
-        GuiTestSupport.assumeDisplay();
-        Assumptions.assumeTrue(Files.isRegularFile(DATASET), "shared datasets not present");
-        app = onEdt(() -> {
-            VolVisApplication a = new VolVisApplication(FrameRenderer.raycaster());
-            a.renderPanel().setViewSize(160, 120);
-            a.frame().pack();
-            a.frame().setVisible(true);
-            return a;
-        });
-        CompletableFuture<VolumeLoader.Loaded> load = onEdt(() -> app.openVolume(DATASET));
-        load.get(GuiTestSupport.TIMEOUT_MS, TimeUnit.MILLISECONDS);
+        app = GuiTestSupport.openOn(DATASET);
         runOnEdt(() -> app.renderPanel().setShowBoundingBox(false));
     }
 

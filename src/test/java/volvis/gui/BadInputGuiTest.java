@@ -18,11 +18,9 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.CompletableFuture;
-import java.util.concurrent.TimeUnit;
 import java.util.zip.GZIPOutputStream;
 import javax.swing.JDialog;
 import org.junit.jupiter.api.AfterEach;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -34,22 +32,13 @@ import volvis.volume.Volume;
  * file, the status line says it was not loaded, and the volume, scene and picture shown before stay.
  */
 class BadInputGuiTest {
-    private static final Path DATASET = Path.of("..", "shared", "datasets", "real", "ct_vtk_headsq_64x64x93_uint16.fld");
+    private static final Path DATASET = GuiTestSupport.HEAD_CT;
 
     private VolVisApplication app;
 
     @BeforeEach
     void start() throws Exception {
-        GuiTestSupport.assumeDisplay();
-        Assumptions.assumeTrue(Files.isRegularFile(DATASET), "shared datasets not present");
-        app = onEdt(() -> {
-            VolVisApplication a = new VolVisApplication(FrameRenderer.raycaster());
-            a.renderPanel().setViewSize(160, 120);
-            a.frame().pack();
-            a.frame().setVisible(true);
-            return a;
-        });
-        onEdt(() -> app.openVolume(DATASET)).get(GuiTestSupport.TIMEOUT_MS, TimeUnit.MILLISECONDS);
+        app = GuiTestSupport.openOn(DATASET);
     }
 
     @AfterEach

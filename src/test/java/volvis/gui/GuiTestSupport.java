@@ -82,6 +82,28 @@ final class GuiTestSupport {
         return null;
     }
 
+    /** The shared head CT most GUI tests open. */
+    static final java.nio.file.Path HEAD_CT = java.nio.file.Path.of("..", "shared", "datasets", "real",
+            "ct_vtk_headsq_64x64x93_uint16.fld");
+
+    /**
+     * The real window with the ray caster and a view of 160 × 120, showing {@code dataset} once it is loaded;
+     * skips the test without a display or without the shared datasets.
+     */
+    static VolVisApplication openOn(java.nio.file.Path dataset) throws Exception {
+        assumeDisplay();
+        Assumptions.assumeTrue(java.nio.file.Files.isRegularFile(dataset), "shared datasets not present");
+        VolVisApplication app = onEdt(() -> {
+            VolVisApplication a = new VolVisApplication(FrameRenderer.raycaster());
+            a.renderPanel().setViewSize(160, 120);
+            a.frame().pack();
+            a.frame().setVisible(true);
+            return a;
+        });
+        onEdt(() -> app.openVolume(dataset)).get(TIMEOUT_MS, TimeUnit.MILLISECONDS);
+        return app;
+    }
+
     static void close(VolVisApplication app) throws Exception {
         if (app != null) {
             runOnEdt(app::quit);

@@ -12,6 +12,7 @@ import static volvis.volume.VolumeIOSyntheticTest.write;
 import static volvis.volume.VolumeIOSyntheticTest.zlib;
 
 import java.io.IOException;
+import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.nio.file.Path;
 import java.util.Arrays;
@@ -233,11 +234,33 @@ class VolumeIOCorruptFileTest {
                 write(d, "short.raw", u8(59));
                 return write(d, "short.nhdr", ascii(NRRD_U8.strip() + "\ndata file: short.raw\n"));
             }, "truncated", "short.raw holds 59"),
+            bad("mha doubles spanning more than a double holds", d -> write(d, "span.mha",
+                    ascii(MHA.replace("MET_UCHAR", "MET_DOUBLE")), extremeDoubles(60)), "values span", "too wide to map onto"),
+            bad("mha doubles spanning less than the smallest normal step", d -> write(d, "flat.mha",
+                    ascii(MHA.replace("MET_UCHAR", "MET_DOUBLE")), subnormalDoubles(60)), "values span", "too narrow"),
             bad("raw name with four sizes", d -> write(d, "v_5x4x3x2.raw", u8(120)), "names 4 dimensions", "'5x4x3x2'"),
             // detection
             bad("unknown format", d -> write(d, "mystery.xyz", u8(61)), "unknown format", ".fld"),
             bad("missing file", d -> d.resolve("absent.fld"), "file not found")
         );
+    }
+
+    /** n little-endian doubles alternating -1e308 and 1e308: their range overflows to infinity. */
+    private static byte[] extremeDoubles(int n) {
+        ByteBuffer b = ByteBuffer.allocate(8 * n).order(ByteOrder.LITTLE_ENDIAN);
+        for (int i = 0; i < n; i++) {
+            b.putDouble(i % 2 == 0 ? -1e308 : 1e308);
+        }
+        return b.array();
+    }
+
+    /** n little-endian doubles 0 and 1e-320: a 16-bit mapping's scale would underflow. */
+    private static byte[] subnormalDoubles(int n) {
+        ByteBuffer b = ByteBuffer.allocate(8 * n).order(ByteOrder.LITTLE_ENDIAN);
+        for (int i = 0; i < n; i++) {
+            b.putDouble(i % 2 == 0 ? 0 : 1e-320);
+        }
+        return b.array();
     }
 
     @ParameterizedTest(name = "{0}")
