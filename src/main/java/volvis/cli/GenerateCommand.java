@@ -39,7 +39,7 @@ final class GenerateCommand implements Command {
         if (!args.has("--size")) {
             throw args.problem("missing --size");
         }
-        int[] dims = sizeValue(args);
+        int[] dims = sizeValue(args, kind);
         Path output = Path.of(args.required("--output"));
         Path name = output.getFileName();
         if (name == null || !name.toString().toLowerCase(Locale.ROOT).endsWith(".fld")) {
@@ -60,7 +60,7 @@ final class GenerateCommand implements Command {
     }
 
     /** {@code --size N} for an N×N×N cube, or {@code --size XxYxZ}; every side at least 2. */
-    private static int[] sizeValue(Args args) {
+    private static int[] sizeValue(Args args, String kind) {
         String v = args.required("--size");
         int[] dims;
         if (v.contains("x") || v.contains(",")) {
@@ -80,7 +80,7 @@ final class GenerateCommand implements Command {
         } catch (IllegalArgumentException e) {
             throw args.problem("--size " + v.trim() + ": " + e.getMessage());
         }
-        long bytes = 2 * voxels; // at most 16 bits a voxel
+        long bytes = voxels * Phantoms.typeOf(kind, dims[0]).bytesPerVoxel();
         if (!MemoryCheck.fits(bytes)) {
             throw args.problem("--size " + v.trim() + " is too large for this Java heap: its voxels "
                     + MemoryCheck.shortfall(bytes));

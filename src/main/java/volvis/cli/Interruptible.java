@@ -9,7 +9,7 @@ import java.util.concurrent.TimeUnit;
  * {@link #GRACE_SECONDS}. Removed again when the command ends.
  */
 final class Interruptible implements AutoCloseable {
-    static final int GRACE_SECONDS = 5;
+    static final int GRACE_SECONDS = 10;
 
     private final CountDownLatch stopped = new CountDownLatch(1);
     private final Thread hook = new Thread(this::onShutdown, "volvis-interrupt");

@@ -141,10 +141,17 @@ public final class Main {
         return s.toString();
     }
 
-    /** {@code message} on one line of at most {@link #MAX_MESSAGE} characters. */
+    /**
+     * {@code message} on one line of at most {@link #MAX_MESSAGE} characters: a longer one keeps its start
+     * (the file) and its end (the problem) around a "…".
+     */
     static String oneLine(String message) {
         String line = message.replaceAll("[\\r\\n\\t]+", " ");
-        return line.length() <= MAX_MESSAGE ? line : line.substring(0, MAX_MESSAGE - 1) + "…";
+        if (line.length() <= MAX_MESSAGE) {
+            return line;
+        }
+        int tail = MAX_MESSAGE / 2;
+        return line.substring(0, MAX_MESSAGE - tail - 1) + "…" + line.substring(line.length() - tail);
     }
 
     /** A one-line message for a failed file operation, naming the file. */

@@ -18,6 +18,7 @@ import volvis.render.RenderProgress;
 import volvis.render.Scene;
 import volvis.render.SceneFormatException;
 import volvis.render.SceneIO;
+import volvis.render.UnrenderableSceneException;
 import volvis.volume.MemoryCheck;
 import volvis.volume.Volume;
 import volvis.volume.VolumeIO;
@@ -87,13 +88,20 @@ final class RenderCommand implements Command {
             if (output != null) {
                 ImageFiles.writePng(frame, scene.width(), scene.height(), output);
             }
-        } catch (CancellationException e) {
+        } catch (UnrenderableSceneException e) { // the renderer refused the scene with this volume
+            throw new SceneFormatException(sceneFile, e.getMessage(), e);
+        } catch (OutOfMemoryError e) { // what the checks before the volume and the image did not foresee (gradients)
+            throw new IOException(sceneFile + ": out of memory rendering " + volume.name() + " ("
+                    + volume.dimX() + "x" + volume.dimY() + "x" + volume.dimZ() + "); the Java heap holds at most "
+                    + (Runtime.getRuntime().maxMemory() >> 20) + " MiB: give Java more memory, e.g. JAVA_OPTS=-Xmx8g", e);
+        } catch (IOException | RuntimeException e) { // a cancelled render, or a write the shutdown broke
+            if (!(e instanceof CancellationException) && !interruptible.requested()) {
+                throw e;
+            }
             // said before the shutdown that waits for this command goes on and ends the JVM
             err.println("volvis render: interrupted: the render of " + sceneFile + " stopped"
                     + (output == null ? "" : "; " + output + " was not written"));
             return Main.INTERRUPTED;
-        } catch (IllegalArgumentException e) { // the renderer refused the scene with this volume
-            throw new SceneFormatException(sceneFile, e.getMessage(), e);
         } finally {
             interruptible.close();
         }

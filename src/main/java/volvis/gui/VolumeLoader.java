@@ -63,8 +63,10 @@ public final class VolumeLoader {
                                                 java.util.function.Function<Volume, Scene> sceneFor) {
         return run(() -> {
             Volume v = layout.isPresent() ? VolumeIO.readRaw(file, layout.get()) : VolumeIO.read(file, options);
+            Scene s = sceneFor.apply(v);
+            requireRenderable(s, v, file);
             prepare(v);
-            return new Loaded(v, file, formatName(file, layout.isPresent()), sceneFor.apply(v));
+            return new Loaded(v, file, formatName(file, layout.isPresent()), s);
         });
     }
 
@@ -73,14 +75,23 @@ public final class VolumeLoader {
         return run(() -> {
             Scene s = SceneIO.read(sceneFile);
             Volume v = VolumeIO.read(s.volume());
-            try {
-                RaycastRenderer.checkRayWork(s, v, RenderOptions.full());
-            } catch (UnrenderableSceneException e) {
-                throw new SceneFormatException(sceneFile, e.getMessage(), e);
-            }
+            requireRenderable(s, v, sceneFile);
             prepare(v);
             return new Loaded(v, s.volume(), formatName(s.volume(), false), s);
         });
+    }
+
+    /**
+     * Refuses, before it replaces what is shown, a scene whose rays would take more samples than the renderer
+     * allows (a step far too small, or a spacing so uneven that the default step is); {@code file} is what the
+     * user opened.
+     */
+    private static void requireRenderable(Scene scene, Volume volume, Path file) throws SceneFormatException {
+        try {
+            RaycastRenderer.checkRayWork(scene, volume, RenderOptions.full());
+        } catch (UnrenderableSceneException e) {
+            throw new SceneFormatException(file, e.getMessage(), e);
+        }
     }
 
     private interface Job {

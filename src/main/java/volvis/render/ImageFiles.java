@@ -9,7 +9,10 @@ import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
+import java.nio.file.StandardOpenOption;
 import javax.imageio.ImageIO;
+import javax.imageio.stream.ImageOutputStream;
+import javax.imageio.stream.MemoryCacheImageOutputStream;
 
 /**
  * Writes the renderer's ARGB frames as 8-bit RGB PNG files (SCENE.md's output; alpha dropped: a frame is
@@ -41,21 +44,35 @@ public final class ImageFiles {
         if (!Files.isDirectory(folder)) {
             throw new NoSuchFileException(file.toString(), null, "the folder does not exist");
         }
-        Path partial = folder.resolve("." + target.getFileName() + ".part");
+        // a new name, created exclusively (never an existing file or link), with the permissions a plain new
+        // file gets; removed at exit if the JVM stops in the middle of the write
+        Path partial = folder.resolve("." + target.getFileName() + "." + Long.toHexString(System.nanoTime()) + ".part");
+        partial.toFile().deleteOnExit();
+        boolean created = false;
+        boolean moved = false;
         try {
-            try (OutputStream out = new BufferedOutputStream(Files.newOutputStream(partial))) {
+            try (OutputStream out = new BufferedOutputStream(Files.newOutputStream(partial, StandardOpenOption.CREATE_NEW,
+                    StandardOpenOption.WRITE))) {
+                created = true;
                 write(image, out);
             }
             Files.move(partial, target, StandardCopyOption.REPLACE_EXISTING);
+            moved = true;
         } catch (IOException e) {
-            Files.deleteIfExists(partial);
             throw new IOException(file + ": cannot be written: " + reason(e), e);
+        } finally {
+            if (created && !moved) {
+                Files.deleteIfExists(partial);
+            }
         }
     }
 
+    /** PNG through an in-memory cache: ImageIO's default file cache registers a shutdown hook per stream. */
     private static void write(BufferedImage image, OutputStream out) throws IOException {
-        if (!ImageIO.write(image, "png", out)) {
-            throw new IOException("no PNG writer available in this Java runtime");
+        try (ImageOutputStream stream = new MemoryCacheImageOutputStream(out)) {
+            if (!ImageIO.write(image, "png", stream)) {
+                throw new IOException("no PNG writer available in this Java runtime");
+            }
         }
     }
 

@@ -153,7 +153,7 @@ public final class RaycastRenderer {
 
     private void checkRenderable() {
         if (volume.dimX() < 2 || volume.dimY() < 2 || volume.dimZ() < 2) {
-            throw new IllegalArgumentException("cannot render volume '" + volume.name() + "' of " + volume.dimX() + "x"
+            throw new UnrenderableSceneException("volume", volume.name() + " of " + volume.dimX() + "x"
                     + volume.dimY() + "x" + volume.dimZ() + " voxels: rendering needs at least 2 voxels along every axis");
         }
     }

@@ -30,10 +30,10 @@ import java.nio.file.Path;
  */
 public final class SceneIO {
     /**
-     * The largest scene or preset file read (4 MiB): a scene the application writes is a few KB, one with a
-     * control point for every 16-bit value about 4 MB. Parsing costs about 30 bytes of heap per byte.
+     * The largest scene or preset file read (8 MiB): a scene the application writes is a few KB, one with a
+     * control point for every 16-bit value 4.2 MB.
      */
-    public static final int MAX_FILE_BYTES = 4 << 20;
+    public static final int MAX_FILE_BYTES = 8 << 20;
 
     private SceneIO() {
     }

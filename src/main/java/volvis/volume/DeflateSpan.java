@@ -10,16 +10,20 @@ import java.util.zip.DataFormatException;
 import java.util.zip.Inflater;
 
 /**
- * One zlib or gzip stream (told apart by the gzip magic) that must fill a span of a file exactly: the
- * stream ends, its gzip CRC-32 and length trailer match what was inflated, and no byte follows it in
- * the span. The JDK's GZIPInputStream ignores bytes after the first member, so a file with garbage
- * (or a second volume) after its data would otherwise read without a word.
+ * One zlib stream, or one gzip file of one or more members (told apart by the gzip magic), that must
+ * fill a span of a file exactly: each stream ends, every gzip member's CRC-32 and length trailer match
+ * what it inflated, and nothing else follows. The JDK's GZIPInputStream stops without a word at bytes
+ * after a member that do not start another one, so garbage (or the start of another file) after the
+ * data would otherwise read as if it were not there.
  */
 final class DeflateSpan extends InputStream {
     private static final int FHCRC = 2;
     private static final int FEXTRA = 4;
     private static final int FNAME = 8;
     private static final int FCOMMENT = 16;
+    private static final int RESERVED_FLAGS = 0xE0;
+    /** The longest file name or comment a gzip header may carry here (they are a few dozen bytes). */
+    private static final int MAX_HEADER_TEXT = 1 << 16;
 
     private final Path file;
     private final FileChannel channel;
@@ -28,24 +32,23 @@ final class DeflateSpan extends InputStream {
     private final Inflater inflater;
     private final CRC32 crc = new CRC32();
     private final byte[] input = new byte[1 << 16];
-    private int inputLength;
-    private long inflated;
-    private boolean verified;
+    /** input[position..length) is read from the span but not yet used by the header parser or the inflater. */
+    private int position;
+    private int length;
+    private long memberBytes;
+    private boolean ended;
 
     /** Inflates bytes {@code channel.position()..end} of {@code file}; the caller closes the channel. */
     DeflateSpan(Path file, FileChannel channel, long end) throws IOException {
         this.file = file;
         this.channel = channel;
         this.end = end;
-        int b0 = rawByte();
-        int b1 = rawByte();
-        this.gzip = b0 == 0x1F && b1 == 0x8B;
+        this.gzip = available(2) && (input[position] & 0xFF) == 0x1F && (input[position + 1] & 0xFF) == 0x8B;
         this.inflater = new Inflater(gzip);
         if (gzip) {
             skipGzipHeader();
-        } else {
-            inflater.setInput(new byte[] {(byte) b0, (byte) b1});
         }
+        feedInflater();
     }
 
     @Override
@@ -60,16 +63,23 @@ final class DeflateSpan extends InputStream {
             return 0;
         }
         try {
-            while (!inflater.finished()) {
+            while (!ended) {
+                if (inflater.finished()) {
+                    endOfStream();
+                    continue;
+                }
                 if (inflater.needsInput()) {
-                    refill();
+                    if (!available(1)) {
+                        throw corrupt("the data ends before the stream does");
+                    }
+                    feedInflater();
                 }
                 int got = inflater.inflate(b, off, len);
                 if (got > 0) {
                     if (gzip) {
                         crc.update(b, off, got);
                     }
-                    inflated += got;
+                    memberBytes += got;
                     return got;
                 }
                 if (inflater.needsDictionary()) {
@@ -79,7 +89,6 @@ final class DeflateSpan extends InputStream {
         } catch (DataFormatException e) {
             throw corrupt(String.valueOf(e.getMessage()));
         }
-        verifyEnd();
         return -1;
     }
 
@@ -88,109 +97,115 @@ final class DeflateSpan extends InputStream {
         inflater.end();
     }
 
-    private void refill() throws IOException {
-        int n = readRaw(input, 0, input.length);
-        if (n < 0) {
-            throw corrupt("the data ends before the stream does");
-        }
-        inputLength = n;
-        inflater.setInput(input, 0, n);
-    }
-
-    /** After the last block: the gzip trailer, then the end of the span. */
-    private void verifyEnd() throws IOException {
-        if (verified) {
-            return;
-        }
-        verified = true;
-        int left = inflater.getRemaining();
-        int from = inputLength - left;
+    /** A stream ended: its gzip trailer, then another gzip member or the end of the span. */
+    private void endOfStream() throws IOException {
+        position = length - inflater.getRemaining(); // the bytes the inflater did not use are the trailer and beyond
         if (gzip) {
-            byte[] trailer = new byte[8];
-            int have = Math.min(left, 8);
-            System.arraycopy(input, from, trailer, 0, have);
-            for (int i = have; i < 8; i++) {
-                int c = rawByte();
-                if (c < 0) {
-                    throw corrupt("the gzip trailer is cut off (truncated)");
-                }
-                trailer[i] = (byte) c;
+            if (!available(8)) {
+                throw corrupt("the gzip trailer is cut off");
             }
-            left -= have;
-            long storedCrc = littleEndian(trailer, 0);
-            long storedSize = littleEndian(trailer, 4);
-            if (storedCrc != crc.getValue() || storedSize != (inflated & 0xFFFFFFFFL)) {
+            long storedCrc = littleEndian(position);
+            long storedSize = littleEndian(position + 4);
+            position += 8;
+            if (storedCrc != crc.getValue() || storedSize != (memberBytes & 0xFFFFFFFFL)) {
                 throw corrupt("its CRC-32 or length does not match the inflated data");
             }
+            if (available(2) && (input[position] & 0xFF) == 0x1F && (input[position + 1] & 0xFF) == 0x8B) {
+                crc.reset();
+                memberBytes = 0;
+                inflater.reset();
+                skipGzipHeader();
+                feedInflater();
+                return;
+            }
         }
-        long after = left + Math.max(0, end - channel.position());
+        long after = (length - position) + Math.max(0, end - channel.position());
         if (after > 0) {
-            throw new VolumeFormatException(file, HeaderFields.bytes(after) + " after the end of the compressed stream"
-                    + " (trailing data: a second stream, or a wrong size in the header?)");
+            throw new VolumeFormatException(file, HeaderFields.bytes(after) + " after the end of the compressed data"
+                    + " (trailing data, or a wrong size in the header?)");
         }
+        ended = true;
     }
 
     private void skipGzipHeader() throws IOException {
-        int method = rawByte();
-        int flags = rawByte();
+        skip(2); // the magic
+        int method = nextByte("header");
+        int flags = nextByte("header");
         if (method != 8) {
             throw corrupt("gzip compression method " + method + ", expected 8 (deflate)");
         }
-        for (int i = 0; i < 6; i++) { // mtime, extra flags, OS
-            requireRawByte();
+        if ((flags & RESERVED_FLAGS) != 0) {
+            throw corrupt(String.format("reserved gzip header flags 0x%02X are set", flags & RESERVED_FLAGS));
         }
+        skip(6); // mtime, extra flags, OS
         if ((flags & FEXTRA) != 0) {
-            int length = requireRawByte() | requireRawByte() << 8;
-            for (int i = 0; i < length; i++) {
-                requireRawByte();
-            }
+            int extra = nextByte("header") | nextByte("header") << 8;
+            skip(extra);
         }
         for (int flag : new int[] {FNAME, FCOMMENT}) {
             if ((flags & flag) != 0) {
-                while (requireRawByte() != 0) {
-                    // a zero-terminated name or comment
+                int n = 0;
+                while (nextByte("header") != 0) {
+                    if (++n > MAX_HEADER_TEXT) {
+                        throw corrupt("the gzip header's " + (flag == FNAME ? "file name" : "comment") + " is longer than "
+                                + MAX_HEADER_TEXT + " bytes");
+                    }
                 }
             }
         }
         if ((flags & FHCRC) != 0) {
-            requireRawByte();
-            requireRawByte();
+            skip(2);
         }
     }
 
-    private int requireRawByte() throws IOException {
-        int c = rawByte();
-        if (c < 0) {
-            throw corrupt("the gzip header is cut off (truncated)");
+    private void skip(int n) throws IOException {
+        for (int i = 0; i < n; i++) {
+            nextByte("header");
         }
-        return c;
     }
 
-    /** One byte of the span, or -1 at its end. */
-    private int rawByte() throws IOException {
-        byte[] one = new byte[1];
-        return readRaw(one, 0, 1) < 0 ? -1 : one[0] & 0xFF;
+    private int nextByte(String part) throws IOException {
+        if (!available(1)) {
+            throw corrupt("the gzip " + part + " is cut off");
+        }
+        return input[position++] & 0xFF;
     }
 
-    private int readRaw(byte[] b, int off, int len) throws IOException {
-        long left = end - channel.position();
-        if (left <= 0) {
-            return -1;
+    /** Hands every buffered byte to the inflater. */
+    private void feedInflater() {
+        inflater.setInput(input, position, length - position);
+        position = length;
+    }
+
+    /**
+     * Whether at least {@code n} (≤ 8) bytes are buffered, reading more of the span when fewer are: the
+     * unused bytes move to the front of the buffer first.
+     */
+    private boolean available(int n) throws IOException {
+        if (length - position >= n) {
+            return true;
         }
-        ByteBuffer buffer = ByteBuffer.wrap(b, off, (int) Math.min(len, left));
-        int n = 0;
-        while (buffer.hasRemaining()) {
+        System.arraycopy(input, position, input, 0, length - position);
+        length -= position;
+        position = 0;
+        while (length < n) {
+            long left = end - channel.position();
+            if (left <= 0) {
+                return false;
+            }
+            ByteBuffer buffer = ByteBuffer.wrap(input, length, (int) Math.min(input.length - length, left));
             int got = channel.read(buffer);
             if (got < 0) {
-                break;
+                return false;
             }
-            n += got;
+            length += got;
         }
-        return n == 0 ? -1 : n;
+        return true;
     }
 
-    private static long littleEndian(byte[] b, int at) {
-        return (b[at] & 0xFFL) | (b[at + 1] & 0xFFL) << 8 | (b[at + 2] & 0xFFL) << 16 | (b[at + 3] & 0xFFL) << 24;
+    private long littleEndian(int at) {
+        return (input[at] & 0xFFL) | (input[at + 1] & 0xFFL) << 8 | (input[at + 2] & 0xFFL) << 16
+                | (input[at + 3] & 0xFFL) << 24;
     }
 
     private VolumeFormatException corrupt(String problem) {

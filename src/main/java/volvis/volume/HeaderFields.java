@@ -121,7 +121,9 @@ final class HeaderFields {
         Path parent = file.toAbsolutePath().getParent();
         Path data = parent == null ? Path.of(name) : parent.resolve(name);
         if (!Files.isRegularFile(data)) {
-            throw error(key, "data file " + UserText.quote(name) + " not found");
+            Path folder = data.toAbsolutePath().getParent();
+            throw error(key, "data file " + UserText.quote(name) + (Files.exists(data) ? " is not a regular file"
+                    : " not found") + (folder == null ? "" : " (looked in " + folder + ")"));
         }
         return data;
     }

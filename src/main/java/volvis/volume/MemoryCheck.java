@@ -40,9 +40,9 @@ public final class MemoryCheck {
     }
 
     /** Throws when the voxels of {@code file} ({@code bytes}, described by {@code what}) would not fit the heap. */
-    public static void requireHeap(Path file, long bytes, String what) throws VolumeTooLargeException {
+    public static void requireHeap(Path file, long bytes, String what) throws VolumeFormatException {
         if (!fits(bytes)) {
-            throw new VolumeTooLargeException(file, "too large for this Java heap: " + what + " " + shortfall(bytes));
+            throw new VolumeFormatException(file, "too large for this Java heap: " + what + " " + shortfall(bytes));
         }
     }
 

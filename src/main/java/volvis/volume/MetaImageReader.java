@@ -67,7 +67,7 @@ final class MetaImageReader {
             channels = 1;
         }
         long oneChannel = voxels * type.bytes();
-        long payload = oneChannel * channels;
+        long payload = Math.multiplyExact(oneChannel, (long) channels);
         if (compressed) {
             if (headerSize == -1) {
                 throw h.error("HeaderSize", "-1 (data at the end) cannot be used with CompressedData = True");

@@ -27,6 +27,11 @@ public final class Phantoms {
         return List.of("marschner-lobb", "sphere", "shell", "ramp", "ct-phantom");
     }
 
+    /** The voxel type {@link #create} gives a phantom of {@code kind} that is {@code nx} voxels wide. */
+    public static VoxelType typeOf(String kind, int nx) {
+        return kind.equals("ct-phantom") || (kind.equals("ramp") && nx > 256) ? VoxelType.UINT16 : VoxelType.UINT8;
+    }
+
     /** A phantom of the given kind on an n×n×n grid (n ≥ 2). */
     public static Volume create(String kind, int n) {
         return create(kind, n, n, n);
@@ -45,7 +50,7 @@ public final class Phantoms {
             case "marschner-lobb" -> marschnerLobb(dims, VoxelType.UINT8);
             case "sphere" -> sphere(dims, VoxelType.UINT8);
             case "shell" -> shell(dims, VoxelType.UINT8);
-            case "ramp" -> ramp(dims, nx > 256 ? VoxelType.UINT16 : VoxelType.UINT8);
+            case "ramp" -> ramp(dims, typeOf(kind, nx));
             case "ct-phantom" -> ctPhantom(dims, CT_SEED);
             default -> throw new IllegalArgumentException("unknown phantom kind " + UserText.quote(kind) + " (expected one of "
                     + String.join(", ", kinds()) + ")");

@@ -11,7 +11,7 @@ import java.util.regex.Pattern;
 public final class UserText {
     /** The longest quoted value a message shows; longer ones end in "…". */
     public static final int MAX_QUOTED = 40;
-    private static final Pattern DECIMAL = Pattern.compile("[+-]?(\\d+\\.?\\d*|\\.\\d+)([eE][+-]?\\d+)?");
+    private static final Pattern DECIMAL = Pattern.compile("[+-]?+(?:\\d++(?:\\.\\d*+)?+|\\.\\d++)(?:[eE][+-]?+\\d++)?+");
 
     private UserText() {
     }

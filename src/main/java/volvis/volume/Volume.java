@@ -14,8 +14,8 @@ import java.util.function.Function;
  */
 public final class Volume {
     /** The smallest and largest voxel size accepted along any axis (see {@link #spacingProblem}). */
-    public static final double MIN_SPACING = 1e-9;
-    public static final double MAX_SPACING = 1e9;
+    private static final double MIN_SPACING = 1e-9;
+    private static final double MAX_SPACING = 1e9;
 
     private final String name;
     private final int dimX;

@@ -34,7 +34,7 @@ class MainTest {
     void aMessageFarTooLongIsCutToOneLine() {
         String cut = Main.oneLine("x: " + "y".repeat(2_000) + "\nsecond line");
         assertEquals(Main.MAX_MESSAGE, cut.length());
-        assertTrue(cut.startsWith("x: yyy") && cut.endsWith("…") && !cut.contains("\n"), cut);
+        assertTrue(cut.startsWith("x: yyy") && cut.contains("y…y") && cut.endsWith("y second line"), cut);
         assertEquals("a b", Main.oneLine("a\n\tb"));
     }
 

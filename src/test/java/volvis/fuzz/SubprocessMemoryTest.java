@@ -48,6 +48,18 @@ class SubprocessMemoryTest {
         cases.put("render a " + (Files.size(bigScene) >> 20) + " MB scene (420000 transfer-function points)",
                 List.of("render", bigScene.toString(), "-o", png.toString()));
 
+        JsonObject largest = base.deepCopy();
+        largest.addProperty("mode", "composite");
+        JsonArray points = new JsonArray();
+        for (int i = 0; i < 60_000; i++) {
+            points.add(JsonParser.parseString("{\"value\": " + i + ", \"color\": [1, 0.5, 0.25], \"opacity\": 0.01}"));
+        }
+        largest.add("transferFunction", points);
+        Path largestScene = tmp.resolve("largest_scene.json");
+        Files.writeString(largestScene, JsonTree.text(largest, null));
+        cases.put("render a " + (Files.size(largestScene) >> 10) + " KB scene (60000 transfer-function points, under the limit)",
+                List.of("render", largestScene.toString(), "-o", png.toString()));
+
         JsonObject tiny = base.deepCopy();
         tiny.addProperty("step", 1e-300);
         Path tinyScene = tmp.resolve("tiny_step.json");

@@ -54,8 +54,8 @@ class BadInputGuiTest {
                 "{\"volume\": \"" + ct + "\", \"mode\": \"mip\", \"step\": 1e-6}"));
         files.put("a scene with spacing 1e308", write(dir, "huge_spacing.json",
                 "{\"volume\": \"" + ct + "\", \"spacing\": [1e308, 1, 1]}"));
-        files.put("a 5 MB scene", write(dir, "huge.json", "{\"volume\": \"" + ct + "\", \"mode\": \"mip\", \"x\": \""
-                + "a".repeat(5 << 20) + "\"}"));
+        files.put("a 9 MB scene", write(dir, "huge.json", "{\"volume\": \"" + ct + "\", \"mode\": \"mip\", \"x\": \""
+                + "a".repeat(9 << 20) + "\"}"));
         files.put("an .fld with max_ext below min_ext", write(dir, "flipped.fld", ("# AVS field file\nndim=3\ndim1=4\n"
                 + "dim2=4\ndim3=4\nnspace=3\nveclen=1\ndata=byte\nfield=uniform\nmin_ext=0 0 0\nmax_ext=-3 3 3\n\f\f")
                 .getBytes(StandardCharsets.US_ASCII), new byte[64]));

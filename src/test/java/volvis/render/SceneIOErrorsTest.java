@@ -106,10 +106,10 @@ class SceneIOErrorsTest {
     }
 
     @Test
-    void aSceneFileMustBeARegularFileOfAtMostFourMegabytes(@TempDir Path dir) throws IOException {
+    void aSceneFileMustBeARegularFileOfAtMostEightMegabytes(@TempDir Path dir) throws IOException {
         Path huge = Files.writeString(dir.resolve("huge.json"), "{\"volume\": \"v.raw\", \"x\": \""
                 + "a".repeat(SceneIO.MAX_FILE_BYTES) + "\"}");
-        assertMessage(huge, huge + ": larger than the 4 MiB a scene file may have (" + Files.size(huge) + " bytes)");
+        assertMessage(huge, huge + ": larger than the 8 MiB a scene file may have (" + Files.size(huge) + " bytes)");
         assertMessage(dir, dir + ": is a folder, not a scene file");
         Path devZero = Path.of("/dev/zero");
         if (Files.exists(devZero)) {
@@ -119,6 +119,20 @@ class SceneIOErrorsTest {
                 + " ".repeat(SceneIO.MAX_FILE_BYTES - 19));
         assertEquals(SceneIO.MAX_FILE_BYTES, Files.size(exact));
         assertEquals("v.raw", SceneIO.read(exact).volume().getFileName().toString(), "a file of exactly the limit is read");
+    }
+
+    @Test
+    void aSceneWithAControlPointForEverySixteenBitValueRoundTrips(@TempDir Path dir) throws IOException {
+        ControlPoint[] points = new ControlPoint[65_536];
+        for (int v = 0; v < points.length; v++) {
+            points[v] = RaycastRendererFixtures.point(v, 0.1 + v % 7 * 0.1, 0.25, 0.5, v % 1000 / 1000.0);
+        }
+        Scene scene = RaycastRendererFixtures.scene(Mode.COMPOSITE, 8, 8).transferFunction(RaycastRendererFixtures.tf(points))
+                .build();
+        Path file = dir.resolve("every_value.json");
+        SceneIO.write(scene, file);
+        assertTrue(Files.size(file) < SceneIO.MAX_FILE_BYTES, Files.size(file) + " bytes");
+        assertEquals(scene.transferFunction(), SceneIO.read(file).transferFunction());
     }
 
     private static void assertMessage(Path file, String expected) {

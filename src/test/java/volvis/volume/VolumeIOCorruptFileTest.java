@@ -217,9 +217,16 @@ class VolumeIOCorruptFileTest {
             bad("nrrd unknown version", d -> write(d, "future.nrrd", ascii(NRRD_U8.replace("NRRD0004", "NRRD0009")), u8(60)),
                     "expected the magic 'NRRD0001'..'NRRD0005'"),
             bad("nrrd bytes after the gzip stream", d -> write(d, "after.nrrd", ascii(NRRD_U8.replace("raw", "gzip")),
-                    gzip(u8(60)), u8(5)), "5 bytes after the end of the compressed stream"),
-            bad("nrrd second gzip member", d -> write(d, "twice.nrrd", ascii(NRRD_U8.replace("raw", "gzip")),
-                    gzip(u8(60)), gzip(u8(60))), "bytes after the end of the compressed stream"),
+                    gzip(u8(60)), u8(5)), "5 bytes after the end of the compressed data"),
+            bad("nrrd second gzip member beyond the voxels", d -> write(d, "twice.nrrd", ascii(NRRD_U8.replace("raw", "gzip")),
+                    gzip(u8(60)), gzip(u8(60))), "inflates to more than the 60 bytes"),
+            bad("nrrd zlib with bytes after it", d -> write(d, "zafter.nrrd", ascii(NRRD_U8.replace("raw", "gzip")),
+                    zlib(u8(60)), u8(2)), "2 bytes after the end of the compressed data"),
+            bad("nrrd gzip with reserved flags", d -> {
+                byte[] z = gzip(u8(60));
+                z[3] |= 0x20;
+                return write(d, "flags.nrrd", ascii(NRRD_U8.replace("raw", "gzip")), z);
+            }, "reserved gzip header flags 0x20"),
             bad("nrrd gzip with a wrong CRC", d -> {
                 byte[] z = gzip(u8(60));
                 z[z.length - 8] ^= 1;
@@ -274,6 +281,17 @@ class VolumeIOCorruptFileTest {
         assertEquals(file, e.file());
         for (String f : fragments) {
             assertTrue(msg.contains(f), "message lacks '" + f + "': " + msg);
+        }
+    }
+
+    @Test
+    void gzipDataOfSeveralMembersReadsAsTheirConcatenation(@TempDir Path dir) throws IOException {
+        byte[] voxels = u8(60);
+        Path f = write(dir, "members.nrrd", ascii(NRRD_U8.replace("raw", "gzip")),
+                gzip(Arrays.copyOfRange(voxels, 0, 25)), gzip(Arrays.copyOfRange(voxels, 25, 60)));
+        Volume v = VolumeIO.read(f);
+        for (int i = 0; i < 60; i++) {
+            assertEquals(voxels[i] & 0xFF, v.value(i), "voxel " + i);
         }
     }
 
