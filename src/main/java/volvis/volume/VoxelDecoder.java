@@ -63,8 +63,8 @@ final class VoxelDecoder {
         VoxelType target = type.target();
         double span = range[1] - range[0];
         if (range[0] <= range[1] && (!Double.isFinite(span) || (span > 0 && span / target.maxValue() < Double.MIN_NORMAL))) {
-            throw new VolumeFormatException(payload.file(), "its " + type.label() + " values span " + range[0] + " .. "
-                    + range[1] + ", a range too " + (Double.isFinite(span) ? "narrow" : "wide") + " to map onto "
+            throw new VolumeFormatException(payload.file(), "its " + type.label() + " values span " + UserText.number(range[0])
+                    + " .. " + UserText.number(range[1]) + ", a range too " + (Double.isFinite(span) ? "narrow" : "wide") + " to map onto "
                     + target.key() + " (original = stored * scale + offset)");
         }
         ValueMapping mapping = chooseMapping(range[0], range[1], integral[0], target.maxValue());
