@@ -26,7 +26,7 @@ public final class Main {
     static final int INTERRUPTED = 130;
     /**
      * The longest message printed: a guard, since messages are written short (about 300 characters besides
-     * the paths they name); a longer one is cut, keeping its start.
+     * the paths they name); a longer one is cut in the middle ({@link #oneLine}).
      */
     static final int MAX_MESSAGE = 500;
 

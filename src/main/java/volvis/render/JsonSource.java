@@ -127,7 +127,8 @@ final class JsonSource {
                     String inner = where.equals("top level") ? key : where + "." + key;
                     JsonElement value = parseValue(reader, inner);
                     if (object.has(key)) {
-                        throw error("duplicate key " + UserText.quote(key) + " " + (where.equals("top level") ? "at top level" : "in " + UserText.shorten(where)));
+                        throw error("duplicate key " + UserText.quote(key) + " "
+                                + (where.equals("top level") ? "at top level" : "in " + UserText.shorten(where)));
                     }
                     object.add(key, value);
                 }

@@ -374,7 +374,7 @@ public final class RaycastRenderer {
     /**
      * Interactive frames from this block size on read per-sample gradients even where stored ones exist. Their
      * rays lie 2–4 voxels apart, so neighbouring rays share few cache lines of the 12-byte-a-voxel store while
-     * the voxels they difference are a sixth (8-bit) or a third (16-bit) of its size: measured (docs/performance.md,
+     * the voxels they difference are a sixth (8-bit) or a third (16-bit) of its size: measured (docs/history/performance-rounds.md,
      * round 7) at 0.60–1.06 of the stored gradients' time for blocks of 3 to 6 on the 256³ phantom, the MRI and
      * the CT with Phong, and mixed for blocks of 2 (0.83–1.23). Full frames keep the stored ones (there 1.03–1.75×
      * faster). Both are the same field (SCENE.md's gradients), the stored one rounded to float.
@@ -490,7 +490,7 @@ public final class RaycastRenderer {
             this.coarse = coarse;
             // TILE pixels whatever the block, so that a block frame has as many tiles to balance as a full one
             // (32 rays of 6×6 blocks made 9 tiles at 512², one worker idle while the other took the centre:
-            // 24.6 against 13.5 ms with tiles of 8 rays, docs/performance.md round 7)
+            // 24.6 against 13.5 ms with tiles of 8 rays, docs/history/performance-rounds.md round 7)
             this.tile = ceilDiv(TILE, block);
             this.tilesAcross = ceilDiv(columns, tile);
         }

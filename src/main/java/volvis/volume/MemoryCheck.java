@@ -13,7 +13,7 @@ public final class MemoryCheck {
     }
 
     /** The bytes the heap can still give: its maximum less what live and not yet collected objects hold. */
-    public static long availableHeap() {
+    private static long availableHeap() {
         Runtime rt = Runtime.getRuntime();
         return rt.maxMemory() - (rt.totalMemory() - rt.freeMemory());
     }

@@ -36,27 +36,10 @@ class SubprocessMemoryTest {
 
         cases.put("render /dev/zero as the scene", List.of("render", "/dev/zero", "-o", png.toString()));
 
-        JsonObject big = base.deepCopy();
-        big.addProperty("mode", "composite");
-        JsonArray tf = new JsonArray();
-        for (int i = 0; tf.size() < 420_000; i++) {
-            tf.add(JsonParser.parseString("{\"value\": " + i * 0.004 + ", \"color\": [1, 0.5, 0.25], \"opacity\": 0.01}"));
-        }
-        big.add("transferFunction", tf);
-        Path bigScene = tmp.resolve("big_scene.json");
-        Files.writeString(bigScene, JsonTree.text(big, null));
+        Path bigScene = compositeScene(base, 420_000, 0.004, tmp.resolve("big_scene.json"));
         cases.put("render a " + (Files.size(bigScene) >> 20) + " MB scene (420000 transfer-function points)",
                 List.of("render", bigScene.toString(), "-o", png.toString()));
-
-        JsonObject largest = base.deepCopy();
-        largest.addProperty("mode", "composite");
-        JsonArray points = new JsonArray();
-        for (int i = 0; i < 60_000; i++) {
-            points.add(JsonParser.parseString("{\"value\": " + i + ", \"color\": [1, 0.5, 0.25], \"opacity\": 0.01}"));
-        }
-        largest.add("transferFunction", points);
-        Path largestScene = tmp.resolve("largest_scene.json");
-        Files.writeString(largestScene, JsonTree.text(largest, null));
+        Path largestScene = compositeScene(base, 60_000, 1, tmp.resolve("largest_scene.json"));
         cases.put("render a " + (Files.size(largestScene) >> 10) + " KB scene (60000 transfer-function points, under the limit)",
                 List.of("render", largestScene.toString(), "-o", png.toString()));
 
@@ -89,6 +72,18 @@ class SubprocessMemoryTest {
         }
         assertTrue(failures.isEmpty(), "subprocess cases broke the promise (exit 0/2, peak RSS < 1.5 GB):\n"
                 + String.join("\n", failures));
+    }
+
+    /** {@code base} as a composite scene with {@code points} transfer-function points {@code spacing} apart, written to {@code file}. */
+    private static Path compositeScene(JsonObject base, int points, double spacing, Path file) throws Exception {
+        JsonObject scene = base.deepCopy();
+        scene.addProperty("mode", "composite");
+        JsonArray tf = new JsonArray();
+        for (int i = 0; i < points; i++) {
+            tf.add(JsonParser.parseString("{\"value\": " + i * spacing + ", \"color\": [1, 0.5, 0.25], \"opacity\": 0.01}"));
+        }
+        scene.add("transferFunction", tf);
+        return Files.writeString(file, JsonTree.text(scene, null));
     }
 
     @Test
