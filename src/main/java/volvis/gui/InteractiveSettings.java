@@ -38,7 +38,14 @@ public final class InteractiveSettings {
     private boolean enabled = true;
     private boolean adaptive = true;
     private double targetMillis = DEFAULT_TARGET_MILLIS;
-    private double stepMultiplier = 2;
+    /**
+     * 1: a drag frame keeps the scene's step, so it is a lower-resolution rendering of the same picture. A longer
+     * step skips thin shells (an isosurface's crossing, Levoy's contour, a rib in composite), and with one ray per
+     * block each miss became a dark block on the block grid; the block size alone buys the speed.
+     */
+    public static final double DEFAULT_STEP_MULTIPLIER = 1;
+
+    private double stepMultiplier = DEFAULT_STEP_MULTIPLIER;
     private int blockSize = 3;
     private int adaptedBlockSize = -1; // -1: nothing measured yet
     private Scene lastMeasured; // the scene of the frame adaptedBlockSize comes from, rotation taken out

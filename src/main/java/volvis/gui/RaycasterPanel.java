@@ -49,11 +49,12 @@ public final class RaycasterPanel extends JPanel implements ViewerState.Listener
     private final JRadioButton gray = new JRadioButton("gray");
     private final JRadioButton mappedTf = new JRadioButton("transfer function");
     private final JCheckBox interactiveOn = new JCheckBox("interactive frames while dragging", true);
-    private final JSpinner stepMultiplier = spinner(2, 1, 16, 0.5);
+    private final JSpinner stepMultiplier = spinner(InteractiveSettings.DEFAULT_STEP_MULTIPLIER, 1, 16, 0.5);
     private final JSpinner blockSize = new JSpinner(new SpinnerNumberModel(3, 1, 16, 1));
     private final JCheckBox adaptive = new JCheckBox("adapt block to target", true);
     private final JSpinner targetMillis = spinner(InteractiveSettings.DEFAULT_TARGET_MILLIS, 5, 1000, 5);
     private final JLabel timing = new JLabel("-");
+    private final ModeOpening modeOpening = new ModeOpening();
     private boolean updating;
 
     public RaycasterPanel(ViewerState state, InteractiveSettings interactive) {
@@ -92,7 +93,11 @@ public final class RaycasterPanel extends JPanel implements ViewerState.Listener
         ButtonGroup g = new ButtonGroup();
         for (Mode m : Mode.values()) {
             JRadioButton b = new JRadioButton(m.key());
-            b.addActionListener(e -> edit(s -> s.mode(m)));
+            b.addActionListener(e -> {
+                if (!updating && state.hasVolume()) {
+                    state.update(modeOpening.open(state.scene(), m, state.volume()), false);
+                }
+            });
             g.add(b);
             modes.put(m, b);
             p.add(b);

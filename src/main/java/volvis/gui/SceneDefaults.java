@@ -10,9 +10,13 @@ import volvis.scene.LevoySettings;
 import volvis.scene.Mode;
 import volvis.scene.Scene;
 import volvis.scene.TransferFunction;
+import volvis.volume.HistogramValley;
 import volvis.volume.Volume;
 
-/** The scene a newly opened volume starts with: the user's mode, view and shading, fitted to the new data. */
+/**
+ * The scene a newly opened volume starts with: the user's mode, view and shading, fitted to the new data; the iso
+ * value and Levoy's contour at the histogram's first clear valley above the background (air to skin on a CT).
+ */
 public final class SceneDefaults {
     private SceneDefaults() {
     }
@@ -23,13 +27,17 @@ public final class SceneDefaults {
      * command line.
      */
     public static Scene forVolume(Volume v, Path file, Scene previous, int width, int height) {
+        IsoSettings iso = previous == null ? IsoSettings.DEFAULT : previous.iso();
         Scene.Builder b = previous == null ? Scene.builder(file).mode(Mode.COMPOSITE)
-                : previous.toBuilder().volume(file).step(null).spacing(null).iso(new IsoSettings(null, previous.iso().color(), previous.iso().refine()));
+                : previous.toBuilder().volume(file).step(null).spacing(null);
         double lo = v.min();
         double hi = Math.max(v.max(), lo + 1);
+        // the surface a user looks for first: where the background gives way to the first tissue
+        double surface = HistogramValley.of(v);
         b.image(width, height)
+                .iso(new IsoSettings(surface, iso.color(), iso.refine()))
                 .transferFunction(startTransferFunction(lo, hi))
-                .levoy(new LevoySettings(lo + 0.4 * (hi - lo), 2.0, 0.6, new Color3(0.9, 0.8, 0.7)))
+                .levoy(new LevoySettings(surface, 2.0, 0.6, new Color3(0.9, 0.8, 0.7)))
                 .kniss(new KnissSettings(lo + 0.4 * (hi - lo), 0.1 * (hi - lo), 0, gradientBound(v, lo, hi), 0.6,
                         new Color3(0.9, 0.8, 0.7)));
         return b.build();

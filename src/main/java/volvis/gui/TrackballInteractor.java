@@ -14,12 +14,15 @@ import volvis.volume.Volume;
 /**
  * Mouse control of the view: left drag turns the volume about the screen axes (composed as
  * rotations of the camera basis and converted back to azimuth, elevation and roll), the wheel zooms,
- * right or middle drag pans. Frames during a drag are interactive; the release asks for a full one.
+ * right or middle drag pans. Frames during a drag or a turn of the wheel are interactive; the release, or the
+ * wheel coming to rest, asks for a full one.
  */
 public final class TrackballInteractor extends MouseAdapter {
     /** Degrees of turn per pixel dragged. */
     private static final double DEGREES_PER_PIXEL = 0.4;
     private static final double ZOOM_PER_NOTCH = 1.1;
+    /** The wheel has no release: the full frame follows once it has rested this long. */
+    static final int WHEEL_REST_MILLIS = 200;
 
     /** The named view presets: where the viewer stands. */
     public enum Preset {
@@ -42,9 +45,12 @@ public final class TrackballInteractor extends MouseAdapter {
     private int lastX;
     private int lastY;
     private boolean dragging;
+    private final javax.swing.Timer wheelRest;
 
     public TrackballInteractor(ViewerState state) {
         this.state = state;
+        this.wheelRest = new javax.swing.Timer(WHEEL_REST_MILLIS, e -> state.refine());
+        wheelRest.setRepeats(false);
     }
 
     /** The view after dragging by (dx, dy) pixels from {@code view}. */
@@ -124,8 +130,10 @@ public final class TrackballInteractor extends MouseAdapter {
         View v = s.view();
         double zoom = v.zoom() * Math.pow(ZOOM_PER_NOTCH, -e.getPreciseWheelRotation());
         zoom = Math.max(0.05, Math.min(100, zoom));
+        // zoom frames are interactive like drag frames; the full frame comes when the wheel rests
         state.update(s.toBuilder().view(new View(v.azimuth(), v.elevation(), v.roll(), zoom, v.panX(), v.panY()))
-                .build(), false);
+                .build(), true);
+        wheelRest.restart();
     }
 
     private double pixelSize(Scene s) {

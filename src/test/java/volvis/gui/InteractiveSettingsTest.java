@@ -56,6 +56,7 @@ class InteractiveSettingsTest {
     @Test
     void aSlowDragFrameMakesTheNextOneCoarserAndAFastOneFiner() {
         InteractiveSettings s = new InteractiveSettings();
+        s.setStepMultiplier(2);
         assertEquals(3, s.options(true).blockSize()); // nothing measured: the user's block size
         s.frameDone(new Frame(new int[512 * 512], SCENE, s.options(true), true, 60));
         // 60 ms at k = 3 and step ×2 (k^1.5 = 5.196: 623.5 ms at full quality): k = 5 is predicted at
@@ -73,6 +74,7 @@ class InteractiveSettingsTest {
     @Test
     void aFullFrameSetsTheFirstDragBlockOnlyWhenTheSceneChanged() {
         InteractiveSettings s = new InteractiveSettings();
+        s.setStepMultiplier(2);
         double caution = InteractiveSettings.FULL_FRAME_CAUTION;
         // a first full frame of 300 ms counts as 450: k = 5 is the finest predicted within 0.8 × 30 ms
         // (450 / (11.18 · 2) = 20.1; k = 4: 28.1)
