@@ -84,6 +84,15 @@ public final class RaycastRendererPanel extends JPanel {
         updateOverlay();
     }
 
+    /** Marks the picture shown as out of date (dimmed) while a newer frame is on its way. */
+    public void setStale(boolean stale) {
+        view.setDimmed(stale);
+    }
+
+    public boolean isStale() {
+        return view.isDimmed();
+    }
+
     /** The frame on screen, or null. */
     public Frame shownFrame() {
         return shown;

@@ -45,6 +45,11 @@ public final class RenderWorker implements AutoCloseable {
         return busy || pending != null;
     }
 
+    /** Whether a request waits behind the frame in flight (a finished frame is then already out of date). */
+    public synchronized boolean hasWaitingRequest() {
+        return pending != null;
+    }
+
     private synchronized boolean newerRequestWaiting() {
         return pending != null || closed;
     }

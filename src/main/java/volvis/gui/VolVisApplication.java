@@ -39,6 +39,7 @@ public final class VolVisApplication {
     private final JFrame frame = new JFrame("VolVis");
     private final JLabel status = new JLabel(" ");
     private final JProgressBar progress = new JProgressBar();
+    private final JProgressBar renderProgress = new JProgressBar();
     private final RecentFiles recent = RecentFiles.forUser();
     private final RaycastRendererPanel renderPanel;
     private final RaycasterPanel raycasterPanel;
@@ -48,6 +49,7 @@ public final class VolVisApplication {
     private final VolumeLoader loader;
     private final RenderWorker worker;
     private final AppMenus menus;
+    private final RenderFeedback feedback;
     private int busyCount;
     /** The volume whose gradients are being computed in the background, or null (one job per volume). */
     private Volume gradientsPending;
@@ -60,8 +62,9 @@ public final class VolVisApplication {
     /** Builds the window (on the event thread) with the given frame renderer (display tests pass a stand-in). */
     public VolVisApplication(FrameRenderer frames) {
         loader = new VolumeLoader(this::showError, this::busy);
-        worker = new RenderWorker(frames, this::frameDone, m -> status.setText("Rendering failed: " + m));
+        worker = new RenderWorker(frames, this::frameDone, this::renderFailed);
         renderPanel = new RaycastRendererPanel(state);
+        feedback = new RenderFeedback(status, renderProgress, renderPanel);
         raycasterPanel = new RaycasterPanel(state, interactive);
         tfPanel = new TransferFunctionPanel(state, this::showError);
         tf2dPanel = new TransferFunction2DPanel(state, this::busy);
@@ -87,8 +90,12 @@ public final class VolVisApplication {
         JPanel bottom = new JPanel(new BorderLayout(6, 0));
         progress.setPreferredSize(new Dimension(160, 14));
         progress.setVisible(false);
+        renderProgress.setPreferredSize(new Dimension(160, 14));
+        JPanel bars = new JPanel(new BorderLayout(4, 0));
+        bars.add(renderProgress, BorderLayout.WEST);
+        bars.add(progress, BorderLayout.EAST);
         bottom.add(status, BorderLayout.CENTER);
-        bottom.add(progress, BorderLayout.EAST);
+        bottom.add(bars, BorderLayout.EAST);
         frame.setJMenuBar(menus.build());
         frame.getContentPane().add(split, BorderLayout.CENTER);
         frame.getContentPane().add(bottom, BorderLayout.SOUTH);
@@ -178,6 +185,11 @@ public final class VolVisApplication {
                         + (state.volume() == null ? "" : "; still showing " + state.volume().name())));
             }
         });
+    }
+
+    /** Whether the status bar's render progress bar shows (for tests). */
+    boolean renderProgressShown() {
+        return renderProgress.isVisible();
     }
 
     /** The status line's text (for tests). */
@@ -354,16 +366,22 @@ public final class VolVisApplication {
                 return; // its job requests a frame when it is done
             }
             gradientsPending = v;
-            status.setText("Computing gradients…");
+            feedback.computingGradients();
             busy(true);
             CompletableFuture.runAsync(v::gradients).whenComplete((r, e) -> SwingUtilities.invokeLater(() -> {
                 gradientsPending = null;
                 busy(false);
                 if (v == st.spacedVolume()) {
+                    feedback.rendering(st.scene());
                     worker.request(st.renderer(), st.scene(), interactive.options(false), false);
                 }
             }));
             return;
+        }
+        if (dragging && interactive.enabled()) {
+            feedback.finished(); // drag frames are the fresh picture; they come within the drag's budget
+        } else {
+            feedback.rendering(s);
         }
         worker.request(st.renderer(), s, interactive.options(dragging), dragging);
     }
@@ -372,10 +390,20 @@ public final class VolVisApplication {
         interactive.frameDone(f);
         renderPanel.show(f);
         raycasterPanel.showTiming(f);
-        if (busyCount == 0) {
-            status.setText(String.format(Locale.ROOT, "%s, %d×%d, %d ms", f.scene().mode().key(), f.width(),
-                    f.height(), f.millis()));
+        boolean upToDate = !f.interactive() && f.scene().equals(state.scene()) && !worker.hasWaitingRequest()
+                && gradientsPending == null;
+        if (upToDate) {
+            feedback.finished();
+            if (busyCount == 0) {
+                status.setText(String.format(Locale.ROOT, "%s, %d×%d, %d ms", f.scene().mode().key(), f.width(),
+                        f.height(), f.millis()));
+            }
         }
+    }
+
+    private void renderFailed(String message) {
+        feedback.finished();
+        status.setText("Rendering failed: " + message);
     }
 
     private void busy(boolean on) {

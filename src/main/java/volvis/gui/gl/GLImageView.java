@@ -14,7 +14,8 @@ import java.util.concurrent.CompletableFuture;
 
 /**
  * The only JOGL class: a GLJPanel that shows a finished ARGB image as a texture, one texel per
- * pixel, with line segments (the bounding box, in pixel coordinates) drawn over it. It can read
+ * pixel, with line segments (the bounding box, in pixel coordinates) and an overlay image (the axes triad)
+ * drawn over it, and the image dimmed while it is out of date. It can read
  * back what it drew, for tests and for the export of the exact view.
  */
 public final class GLImageView extends GLJPanel implements GLEventListener {
@@ -27,6 +28,15 @@ public final class GLImageView extends GLJPanel implements GLEventListener {
     private float[] lines = new float[0];
     private float[] lineColor = {1f, 0.85f, 0.2f, 0.9f};
     private int texture;
+    private boolean dimmed;
+    /** Overlay drawn over everything, blended by its alpha (ARGB, top row first), at its pixel position; or null. */
+    private int[] overlay;
+    private int overlayWidth;
+    private int overlayHeight;
+    private int overlayX;
+    private int overlayY;
+    private boolean overlayDirty;
+    private int overlayTexture;
     private CompletableFuture<int[]> readBack;
 
     public GLImageView() {
@@ -46,6 +56,32 @@ public final class GLImageView extends GLJPanel implements GLEventListener {
         this.imageWidth = width;
         this.imageHeight = height;
         this.imageDirty = true;
+        repaint();
+    }
+
+    /** Dims the image (a frame is being made: the picture shown is out of date); lines and overlay stay. */
+    public void setDimmed(boolean dim) {
+        if (dim != dimmed) {
+            dimmed = dim;
+            repaint();
+        }
+    }
+
+    public boolean isDimmed() {
+        return dimmed;
+    }
+
+    /**
+     * Draws {@code argb} (straight alpha, top row first) over the view with its top-left corner at pixel (x, y) of
+     * the surface, blended by its alpha; null removes it.
+     */
+    public void setOverlay(int[] argb, int width, int height, int x, int y) {
+        this.overlay = argb;
+        this.overlayWidth = width;
+        this.overlayHeight = height;
+        this.overlayX = x;
+        this.overlayY = y;
+        this.overlayDirty = true;
         repaint();
     }
 
@@ -69,9 +105,11 @@ public final class GLImageView extends GLJPanel implements GLEventListener {
     @Override
     public void init(GLAutoDrawable drawable) {
         GL2 gl = drawable.getGL().getGL2();
-        int[] ids = new int[1];
-        gl.glGenTextures(1, ids, 0);
+        int[] ids = new int[2];
+        gl.glGenTextures(2, ids, 0);
         texture = ids[0];
+        overlayTexture = ids[1];
+        overlayDirty = overlay != null;
         gl.glClearColor(0f, 0f, 0f, 1f);
         imageDirty = image != null;
     }
@@ -90,8 +128,14 @@ public final class GLImageView extends GLJPanel implements GLEventListener {
         gl.glLoadIdentity();
         if (image != null) {
             drawImage(gl);
+            if (dimmed) {
+                drawDimming(gl);
+            }
         }
         drawLines(gl);
+        if (overlay != null) {
+            drawOverlay(gl);
+        }
         CompletableFuture<int[]> f = readBack;
         if (f != null) {
             readBack = null;
@@ -125,6 +169,47 @@ public final class GLImageView extends GLJPanel implements GLEventListener {
         gl.glVertex2f(0, imageHeight);
         gl.glEnd();
         gl.glDisable(GL.GL_TEXTURE_2D);
+    }
+
+    private void drawDimming(GL2 gl) {
+        gl.glEnable(GL.GL_BLEND);
+        gl.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA);
+        gl.glColor4f(0f, 0f, 0f, 0.5f);
+        gl.glBegin(GL2.GL_QUADS);
+        gl.glVertex2f(0, 0);
+        gl.glVertex2f(imageWidth, 0);
+        gl.glVertex2f(imageWidth, imageHeight);
+        gl.glVertex2f(0, imageHeight);
+        gl.glEnd();
+        gl.glDisable(GL.GL_BLEND);
+    }
+
+    private void drawOverlay(GL2 gl) {
+        gl.glBindTexture(GL.GL_TEXTURE_2D, overlayTexture);
+        if (overlayDirty) {
+            gl.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 4);
+            gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST);
+            gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST);
+            gl.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA8, overlayWidth, overlayHeight, 0, GL.GL_BGRA,
+                    GL2.GL_UNSIGNED_INT_8_8_8_8_REV, IntBuffer.wrap(overlay));
+            overlayDirty = false;
+        }
+        gl.glEnable(GL.GL_BLEND);
+        gl.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA);
+        gl.glEnable(GL.GL_TEXTURE_2D);
+        gl.glTexEnvi(GL2.GL_TEXTURE_ENV, GL2.GL_TEXTURE_ENV_MODE, GL2.GL_REPLACE);
+        gl.glBegin(GL2.GL_QUADS);
+        gl.glTexCoord2f(0, 0);
+        gl.glVertex2f(overlayX, overlayY);
+        gl.glTexCoord2f(1, 0);
+        gl.glVertex2f(overlayX + overlayWidth, overlayY);
+        gl.glTexCoord2f(1, 1);
+        gl.glVertex2f(overlayX + overlayWidth, overlayY + overlayHeight);
+        gl.glTexCoord2f(0, 1);
+        gl.glVertex2f(overlayX, overlayY + overlayHeight);
+        gl.glEnd();
+        gl.glDisable(GL.GL_TEXTURE_2D);
+        gl.glDisable(GL.GL_BLEND);
     }
 
     private void drawLines(GL2 gl) {
@@ -170,8 +255,9 @@ public final class GLImageView extends GLJPanel implements GLEventListener {
     @Override
     public void dispose(GLAutoDrawable drawable) {
         if (texture != 0) {
-            drawable.getGL().glDeleteTextures(1, new int[] {texture}, 0);
+            drawable.getGL().glDeleteTextures(2, new int[] {texture, overlayTexture}, 0);
             texture = 0;
+            overlayTexture = 0;
         }
     }
 }
