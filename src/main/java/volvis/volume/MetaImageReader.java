@@ -93,7 +93,8 @@ final class MetaImageReader {
                 end = offset + csize;
             }
             VoxelPayload data = VoxelPayload.deflated(dataFile, offset, end, 0, payload, order, shape + " voxels");
-            return VoxelDecoder.decode(file.getFileName().toString(), dims, spacing, type, data);
+            return VoxelDecoder.decode(file.getFileName().toString(), dims, spacing, type, data)
+                    .withOrientation(orientation(h));
         }
 
         long available = dataSize - base - Math.max(headerSize, 0);
@@ -117,7 +118,14 @@ final class MetaImageReader {
         }
         long offset = headerSize == -1 ? dataSize - payload : base + headerSize;
         VoxelPayload data = VoxelPayload.stored(dataFile, offset, payload, order);
-        return VoxelDecoder.decode(file.getFileName().toString(), dims, spacing, type, data);
+        return VoxelDecoder.decode(file.getFileName().toString(), dims, spacing, type, data)
+                .withOrientation(orientation(h));
+    }
+
+    /** The {@code AnatomicalOrientation} code's patient orientation (MetaImage names each axis's start side); or null. */
+    private static AnatomicalOrientation orientation(HeaderFields h) throws VolumeFormatException {
+        return h.has("AnatomicalOrientation") ? AnatomicalOrientation.fromMetaImage(h.require("AnatomicalOrientation", ""))
+                : null;
     }
 
     private static VolumeFormatException channelError(HeaderFields h, int channels) {

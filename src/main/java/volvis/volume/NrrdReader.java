@@ -84,7 +84,50 @@ final class NrrdReader {
             long offset = byteSkip == -1 ? dataSize - payload : base + byteSkip;
             data = VoxelPayload.stored(dataFile, offset, payload, order);
         }
-        return VoxelDecoder.decode(file.getFileName().toString(), dims, spacing, type, data);
+        return VoxelDecoder.decode(file.getFileName().toString(), dims, spacing, type, data)
+                .withOrientation(orientation(h));
+    }
+
+    /**
+     * The patient orientation of an anatomical {@code space}, with the data axes as {@code space directions} lay
+     * them (each vector's largest component names its space axis and sign); null without one, or when the
+     * directions are not near a permutation of the space axes.
+     */
+    private static AnatomicalOrientation orientation(HeaderFields h) throws VolumeFormatException {
+        if (!h.has("space")) {
+            return null;
+        }
+        AnatomicalOrientation space = AnatomicalOrientation.fromNrrdSpace(h.require("space", ""));
+        if (space == null || !h.has("space directions")) {
+            return space;
+        }
+        int[] of = new int[3];
+        boolean[] negative = new boolean[3];
+        boolean[] used = new boolean[3];
+        Matcher m = VECTOR.matcher(h.require("space directions", ""));
+        for (int axis = 0; axis < 3 && m.find(); axis++) {
+            if (m.group(1) == null) {
+                return null;
+            }
+            String[] c = m.group(1).split(",");
+            if (c.length != 3) {
+                return null;
+            }
+            int largest = 0;
+            for (int i = 1; i < 3; i++) {
+                if (Math.abs(h.parseDouble("space directions", c[i]))
+                        > Math.abs(h.parseDouble("space directions", c[largest]))) {
+                    largest = i;
+                }
+            }
+            if (used[largest]) {
+                return null;
+            }
+            used[largest] = true;
+            of[axis] = largest;
+            negative[axis] = h.parseDouble("space directions", c[largest]) < 0;
+        }
+        return space.permuted(of, negative);
     }
 
     private static Header parse(Path file) throws IOException {

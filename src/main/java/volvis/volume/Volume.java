@@ -28,9 +28,15 @@ public final class Volume {
     private final ValueMapping mapping;
     private final DerivedData derived;
     private final VoxelGrid grid;
+    private final AnatomicalOrientation orientation; // null: the file does not say
 
     private Volume(String name, int[] dims, double[] spacing, VoxelType type, byte[] bytes, short[] shorts,
                    ValueMapping mapping, DerivedData derived) {
+        this(name, dims, spacing, type, bytes, shorts, mapping, derived, null);
+    }
+
+    private Volume(String name, int[] dims, double[] spacing, VoxelType type, byte[] bytes, short[] shorts,
+                   ValueMapping mapping, DerivedData derived, AnatomicalOrientation orientation) {
         this.name = Objects.requireNonNull(name, "name");
         this.dimX = dims[0];
         this.dimY = dims[1];
@@ -42,6 +48,7 @@ public final class Volume {
         this.mapping = Objects.requireNonNull(mapping, "mapping");
         this.derived = derived != null ? derived : new DerivedData();
         this.grid = new VoxelGrid(dimX, dimY, dimZ);
+        this.orientation = orientation;
     }
 
     /** The addressing of the voxels and the clamp-to-edge rule of every filter. */
@@ -120,12 +127,23 @@ public final class Volume {
             return this;
         }
         // Gradients depend on spacing, so only the spacing-free caches are shared.
-        return new Volume(name, dims(), newSpacing, type, bytes, shorts, mapping, derived.forOtherSpacing());
+        return new Volume(name, dims(), newSpacing, type, bytes, shorts, mapping, derived.forOtherSpacing(), orientation);
     }
 
     /** The same volume recording how stored values map to the file's original values. */
     public Volume withMapping(ValueMapping newMapping) {
-        return new Volume(name, dims(), spacing, type, bytes, shorts, newMapping, derived);
+        return new Volume(name, dims(), spacing, type, bytes, shorts, newMapping, derived, orientation);
+    }
+
+    /** The same volume with the patient orientation its file states (null: unknown); shares everything else. */
+    public Volume withOrientation(AnatomicalOrientation newOrientation) {
+        return Objects.equals(newOrientation, orientation) ? this
+                : new Volume(name, dims(), spacing, type, bytes, shorts, mapping, derived, newOrientation);
+    }
+
+    /** Where the patient lies along the data's axes, as the file says; null when it does not. */
+    public AnatomicalOrientation orientation() {
+        return orientation;
     }
 
     public String name() {
