@@ -18,6 +18,8 @@ final class AppMenus {
     private final JMenu recentMenu = new JMenu("Recent files");
     private JMenuItem undoItem;
     private JMenuItem redoItem;
+    private final java.util.Map<TrackballInteractor.Preset, JMenuItem> presetItems =
+            new java.util.EnumMap<>(TrackballInteractor.Preset.class);
 
     AppMenus(VolVisApplication app) {
         this.app = app;
@@ -59,20 +61,35 @@ final class AppMenus {
         JMenu view = new JMenu("View");
         char k = '1';
         for (TrackballInteractor.Preset p : TrackballInteractor.Preset.values()) {
-            String name = p.name().charAt(0) + p.name().substring(1).toLowerCase();
-            view.add(item(name, k++, m, () -> app.renderPanel().interactor().applyPreset(p)));
+            JMenuItem it = item(p.label(null), k++, m, () -> app.renderPanel().interactor().applyPreset(p));
+            presetItems.put(p, it);
+            view.add(it);
         }
         view.add(item("Reset view", '0', m, () -> app.renderPanel().interactor().reset()));
         JCheckBoxMenuItem box = new JCheckBoxMenuItem("Bounding box", true);
         box.setAccelerator(KeyStroke.getKeyStroke(VolVisApplication.key('B'), m));
         box.addActionListener(e -> app.renderPanel().setShowBoundingBox(box.isSelected()));
         view.add(box);
+        JCheckBoxMenuItem axes = new JCheckBoxMenuItem("Axes triad", true);
+        axes.setAccelerator(KeyStroke.getKeyStroke(VolVisApplication.key('T'), m));
+        axes.addActionListener(e -> app.renderPanel().setShowAxes(axes.isSelected()));
+        view.add(axes);
         JMenuBar bar = new JMenuBar();
         bar.add(file);
         bar.add(edit);
         bar.add(view);
         refreshRecent();
         return bar;
+    }
+
+    /** Names the view presets for the loaded volume's patient orientation (null: by the data's axes only). */
+    void refreshViewPresets(volvis.volume.AnatomicalOrientation orientation) {
+        presetItems.forEach((p, it) -> it.setText(p.label(orientation)));
+    }
+
+    /** The View menu's preset labels in menu order (for tests). */
+    java.util.List<String> viewPresetLabels() {
+        return presetItems.values().stream().map(JMenuItem::getText).toList();
     }
 
     void refreshRecent() {

@@ -22,6 +22,7 @@ public final class RaycastRendererPanel extends JPanel {
     private final GLImageView view = new GLImageView();
     private final TrackballInteractor interactor;
     private boolean showBox = true; // toggled from the View menu
+    private boolean showAxes = true; // toggled from the View menu
     private Frame shown;
 
     public RaycastRendererPanel(ViewerState state) {
@@ -72,6 +73,12 @@ public final class RaycastRendererPanel extends JPanel {
         view.setPreferredSize(new Dimension(width, height));
     }
 
+    /** Shows or hides the axes triad in the bottom-left corner. */
+    public void setShowAxes(boolean show) {
+        showAxes = show;
+        updateOverlay();
+    }
+
     public void setShowBoundingBox(boolean show) {
         showBox = show;
         updateOverlay();
@@ -103,7 +110,18 @@ public final class RaycastRendererPanel extends JPanel {
         return view.readBackNextFrame();
     }
 
+    /** The axes triad's place: the view's bottom-left corner, following the view of the frame shown. */
+    private void updateTriad() {
+        if (shown == null || !showAxes) {
+            view.setOverlay(null, 0, 0, 0, 0);
+            return;
+        }
+        int side = AxesTriad.SIDE;
+        view.setOverlay(AxesTriad.draw(shown.scene().view(), side), side, side, 4, shown.height() - side - 4);
+    }
+
     private void updateOverlay() {
+        updateTriad();
         if (shown == null || !state.hasVolume() || !showBox) {
             view.setLines(new float[0]);
             return;

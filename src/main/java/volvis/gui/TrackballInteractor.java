@@ -24,20 +24,44 @@ public final class TrackballInteractor extends MouseAdapter {
     /** The wheel has no release: the full frame follows once it has rested this long. */
     static final int WHEEL_REST_MILLIS = 200;
 
-    /** The named view presets: where the viewer stands. */
+    /**
+     * The view presets, named by where the viewer stands in the data's own axes (SCENE.md's camera: W, from the
+     * volume towards the viewer, is (sin a·cos e, sin e, cos a·cos e); at azimuth 0, elevation 0 the viewer stands on
+     * +z and looks along −z, x right, y up).
+     */
     public enum Preset {
-        FRONT(0, 0), BACK(180, 0), LEFT(-90, 0), RIGHT(90, 0), TOP(0, 90), BOTTOM(0, -90);
+        FROM_PLUS_Z(0, 0, 2, false), FROM_MINUS_Z(180, 0, 2, true), FROM_MINUS_X(-90, 0, 0, true),
+        FROM_PLUS_X(90, 0, 0, false), FROM_PLUS_Y(0, 90, 1, false), FROM_MINUS_Y(0, -90, 1, true);
 
         final double azimuth;
         final double elevation;
+        /** The data axis the viewer stands on, and on which side of the volume. */
+        final int axis;
+        final boolean negative;
 
-        Preset(double azimuth, double elevation) {
+        Preset(double azimuth, double elevation, int axis, boolean negative) {
             this.azimuth = azimuth;
             this.elevation = elevation;
+            this.axis = axis;
+            this.negative = negative;
         }
 
         public View view() {
             return new View(azimuth, elevation, 0, 1, 0, 0);
+        }
+
+        /**
+         * The menu label: "From +z (look along −z)", and where the file gives the patient orientation the side of
+         * the patient the viewer stands on ("From +z (look along −z): superior").
+         */
+        public String label(volvis.volume.AnatomicalOrientation orientation) {
+            String name = "xyz".substring(axis, axis + 1);
+            String text = "From " + (negative ? "−" : "+") + name + " (look along " + (negative ? "+" : "−") + name + ")";
+            if (orientation == null) {
+                return text;
+            }
+            volvis.volume.AnatomicalOrientation.Direction side = orientation.along(axis);
+            return text + ": " + (negative ? side.opposite() : side).word();
         }
     }
 
@@ -84,7 +108,7 @@ public final class TrackballInteractor extends MouseAdapter {
     }
 
     public void reset() {
-        applyPreset(Preset.FRONT);
+        applyPreset(Preset.FROM_PLUS_Z);
     }
 
     @Override

@@ -167,6 +167,10 @@ public final class VolVisApplication {
         return worker;
     }
 
+    AppMenus menus() {
+        return menus;
+    }
+
     RecentFiles recent() {
         return recent;
     }
@@ -254,6 +258,7 @@ public final class VolVisApplication {
         state.setVolume(l.volume(), l.file(), l.format(), l.scene());
         recent.add(l.file());
         menus.refreshRecent();
+        menus.refreshViewPresets(l.volume().orientation());
         frame.setTitle("VolVis — " + l.volume().name());
         status.setText("Loaded " + l.volume());
         renderPanel.followViewSize();

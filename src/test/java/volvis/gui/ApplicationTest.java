@@ -45,6 +45,7 @@ class ApplicationTest {
     void start() throws Exception {
         app = GuiTestSupport.openOn(DATASET);
         runOnEdt(() -> app.renderPanel().setShowBoundingBox(false));
+        runOnEdt(() -> app.renderPanel().setShowAxes(false));
     }
 
     @AfterEach

@@ -85,7 +85,10 @@ class RenderFeelGuiTest {
             return v;
         });
         onEdt(() -> a.openVolume(dataset)).get(GuiTestSupport.TIMEOUT_MS, TimeUnit.MILLISECONDS);
-        runOnEdt(() -> a.renderPanel().setShowBoundingBox(false));
+        runOnEdt(() -> {
+            a.renderPanel().setShowBoundingBox(false);
+            a.renderPanel().setShowAxes(false);
+        });
         return a;
     }
 

@@ -49,6 +49,7 @@ class RenderViewDisplayTest {
         });
         Volume cube = Volume.ofBytes("cube", new int[] {8, 8, 8}, new double[] {1, 1, 2}, new byte[512]);
         runOnEdt(() -> {
+            app.renderPanel().setShowAxes(false); // the axes triad has its own test
             app.state().setVolume(cube, Path.of("cube.raw"), "raw", Scene.builder(Path.of("cube.raw")).build());
             app.renderPanel().followViewSize();
         });
