@@ -50,6 +50,9 @@ public final class VolVisApplication {
     private final RenderWorker worker;
     private final AppMenus menus;
     private final RenderFeedback feedback;
+    private final InteractiveWarmUp warmUp = new InteractiveWarmUp();
+    /** The renderer whose interactive path has not been warmed yet, or null. */
+    private RaycastRenderer toWarm;
     private int busyCount;
     /** The volume whose gradients are being computed in the background, or null (one job per volume). */
     private Volume gradientsPending;
@@ -259,6 +262,7 @@ public final class VolVisApplication {
         recent.add(l.file());
         menus.refreshRecent();
         menus.refreshViewPresets(l.volume().orientation());
+        toWarm = InteractiveWarmUp.enabled() ? state.renderer() : null;
         frame.setTitle("VolVis — " + l.volume().name());
         status.setText("Loaded " + l.volume());
         renderPanel.followViewSize();
@@ -399,6 +403,11 @@ public final class VolVisApplication {
                 && gradientsPending == null;
         if (upToDate) {
             feedback.finished();
+            if (toWarm != null && toWarm == state.renderer()) {
+                // after the first full frame, so that it does not wait; real work stops it
+                warmUp.start(toWarm, f.scene(), interactive, worker::isBusy);
+                toWarm = null;
+            }
             if (busyCount == 0) {
                 status.setText(String.format(Locale.ROOT, "%s, %d×%d, %d ms", f.scene().mode().key(), f.width(),
                         f.height(), f.millis()));
