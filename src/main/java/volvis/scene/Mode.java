@@ -37,6 +37,16 @@ public enum Mode {
         return this == COMPOSITE || (readsMapping() && mapping == Mapping.TRANSFER_FUNCTION);
     }
 
+    /** Whether this mode reads the scene's {@code slice} (the slicer). */
+    public boolean readsSlice() {
+        return this == SLICER;
+    }
+
+    /** Whether this mode reads the scene's {@code window}: every mode that reads mapping, when it is gray. */
+    public boolean readsWindow(Mapping mapping) {
+        return readsMapping() && mapping == Mapping.GRAY;
+    }
+
     /** Whether this mode reads the scene's shading (all but slicer, MIP and LMIP). */
     public boolean readsShading() {
         return this == COMPOSITE || this == ISOSURFACE || this == LEVOY || this == KNISS;

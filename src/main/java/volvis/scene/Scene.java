@@ -23,6 +23,8 @@ public record Scene(
         Double step,
         TransferFunction transferFunction,
         Mapping mapping,
+        Slice slice,
+        GrayWindow window,
         double lmipThreshold,
         IsoSettings iso,
         LevoySettings levoy,
@@ -38,6 +40,7 @@ public record Scene(
         Objects.requireNonNull(mode, "mode");
         Objects.requireNonNull(interpolation, "interpolation");
         Objects.requireNonNull(mapping, "mapping");
+        Objects.requireNonNull(slice, "slice");
         Objects.requireNonNull(iso, "iso");
         Objects.requireNonNull(shading, "shading");
         if (spacing != null) {
@@ -90,6 +93,8 @@ public record Scene(
         b.step = step;
         b.transferFunction = transferFunction;
         b.mapping = mapping;
+        b.slice = slice;
+        b.window = window;
         b.lmipThreshold = lmipThreshold;
         b.iso = iso;
         b.levoy = levoy;
@@ -113,6 +118,11 @@ public record Scene(
         return transferFunction != null ? transferFunction : TransferFunction.defaultRamp(v.min(), v.max());
     }
 
+    /** The gray mapping's window, else SCENE.md's default over {@code v}'s largest value. */
+    public GrayWindow effectiveWindow(Volume v) {
+        return window != null ? window : GrayWindow.defaultFor(v.max());
+    }
+
     /** The iso value, else (min + max) / 2 of {@code v}. */
     public double effectiveIsoValue(Volume v) {
         return iso.value() != null ? iso.value() : (v.min() + v.max()) / 2.0;
@@ -124,6 +134,7 @@ public record Scene(
                 && width == s.width && height == s.height && view.equals(s.view) && background.equals(s.background)
                 && mode == s.mode && interpolation == s.interpolation && Objects.equals(step, s.step)
                 && Objects.equals(transferFunction, s.transferFunction) && mapping == s.mapping
+                && slice.equals(s.slice) && Objects.equals(window, s.window)
                 && lmipThreshold == s.lmipThreshold && iso.equals(s.iso) && Objects.equals(levoy, s.levoy)
                 && Objects.equals(kniss, s.kniss) && shading.equals(s.shading);
     }
@@ -131,7 +142,7 @@ public record Scene(
     @Override
     public int hashCode() {
         return Objects.hash(volume, Arrays.hashCode(spacing), width, height, view, background, mode, interpolation,
-                step, transferFunction, mapping, lmipThreshold, iso, levoy, kniss, shading);
+                step, transferFunction, mapping, slice, window, lmipThreshold, iso, levoy, kniss, shading);
     }
 
     @Override
@@ -153,6 +164,8 @@ public record Scene(
         private Double step;
         private TransferFunction transferFunction;
         private Mapping mapping = Mapping.GRAY;
+        private Slice slice = Slice.DEFAULT;
+        private GrayWindow window;
         private double lmipThreshold = DEFAULT_LMIP_THRESHOLD;
         private IsoSettings iso = IsoSettings.DEFAULT;
         private LevoySettings levoy;
@@ -173,6 +186,9 @@ public record Scene(
         public Builder step(Double s) { this.step = s; return this; }
         public Builder transferFunction(TransferFunction tf) { this.transferFunction = tf; return this; }
         public Builder mapping(Mapping m) { this.mapping = m; return this; }
+        public Builder slice(Slice s) { this.slice = s; return this; }
+        /** The gray mapping's window; null: SCENE.md's default over the volume. */
+        public Builder window(GrayWindow w) { this.window = w; return this; }
         public Builder lmipThreshold(double t) { this.lmipThreshold = t; return this; }
         public Builder iso(IsoSettings i) { this.iso = i; return this; }
         public Builder levoy(LevoySettings l) { this.levoy = l; return this; }
@@ -181,7 +197,7 @@ public record Scene(
 
         public Scene build() {
             return new Scene(volume, spacing, width, height, view, background, mode, interpolation, step,
-                    transferFunction, mapping, lmipThreshold, iso, levoy, kniss, shading);
+                    transferFunction, mapping, slice, window, lmipThreshold, iso, levoy, kniss, shading);
         }
     }
 }

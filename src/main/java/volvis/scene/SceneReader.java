@@ -13,8 +13,10 @@ final class SceneReader {
     static final int MAX_IMAGE_SIDE = 16384;
 
     static final List<String> TOP_KEYS = List.of("volume", "spacing", "image", "view", "background", "mode",
-            "interpolation", "step", "transferFunction", "mapping", "lmip", "iso", "levoy", "kniss", "shading");
+            "interpolation", "step", "transferFunction", "mapping", "slice", "window", "lmip", "iso", "levoy", "kniss", "shading");
     static final List<String> VIEW_KEYS = List.of("azimuth", "elevation", "roll", "zoom", "pan");
+    static final List<String> SLICE_KEYS = List.of("axis", "position");
+    static final List<String> WINDOW_KEYS = List.of("level", "width");
     static final List<String> LMIP_KEYS = List.of("threshold");
     static final List<String> ISO_KEYS = List.of("value", "color", "refine");
     static final List<String> LEVOY_KEYS = List.of("value", "radius", "opacity", "color");
@@ -62,6 +64,12 @@ final class SceneReader {
         }
         String mappingKey = f.string("mapping", "gray");
         b.mapping(f.build("mapping", () -> Mapping.fromKey(mappingKey)));
+        if (f.has("slice")) {
+            b.slice(slice(f.object("slice", SLICE_KEYS)));
+        }
+        if (f.has("window")) {
+            b.window(window(f.object("window", WINDOW_KEYS)));
+        }
         if (f.has("lmip")) {
             b.lmipThreshold(f.object("lmip", LMIP_KEYS).unit("threshold", Scene.DEFAULT_LMIP_THRESHOLD));
         }
@@ -106,6 +114,21 @@ final class SceneReader {
         double zoom = v.has("zoom") ? v.positive("zoom", false) : 1;
         double[] pan = v.has("pan") ? v.numbers("pan", 2) : new double[2];
         return new View(v.number("azimuth", 0), v.number("elevation", 0), v.number("roll", 0), zoom, pan[0], pan[1]);
+    }
+
+    private static Slice slice(JsonFields s) throws SceneFormatException {
+        String axisKey = s.string("axis", "view");
+        SliceAxis axis = s.build("axis", () -> SliceAxis.fromKey(axisKey));
+        return new Slice(axis, s.number("position", 0));
+    }
+
+    private static GrayWindow window(JsonFields w) throws SceneFormatException {
+        for (String key : WINDOW_KEYS) {
+            if (!w.has(key)) {
+                throw w.missing(key);
+            }
+        }
+        return new GrayWindow(w.number("level"), w.positive("width", false));
     }
 
     private static IsoSettings iso(JsonFields i) throws SceneFormatException {

@@ -38,6 +38,12 @@ final class SceneWriter {
         if (mode.readsMapping()) {
             top.put("mapping", JsonText.string(s.mapping().key()));
         }
+        if (mode.readsSlice() && !s.slice().isDefault()) {
+            top.put("slice", slice(s.slice()));
+        }
+        if (mode.readsWindow(s.mapping()) && s.window() != null) {
+            top.put("window", window(s.window()));
+        }
         if (mode == Mode.LMIP) {
             top.put("lmip", JsonText.inlineObject(Map.of("threshold", JsonText.number(s.lmipThreshold()))));
         }
@@ -81,6 +87,20 @@ final class SceneWriter {
         f.put("roll", JsonText.number(v.roll()));
         f.put("zoom", JsonText.number(v.zoom()));
         f.put("pan", JsonText.numbers(v.panX(), v.panY()));
+        return JsonText.inlineObject(f);
+    }
+
+    private static String slice(Slice slice) {
+        Map<String, String> f = new LinkedHashMap<>();
+        f.put("axis", JsonText.string(slice.axis().key()));
+        f.put("position", JsonText.number(slice.position()));
+        return JsonText.inlineObject(f);
+    }
+
+    private static String window(GrayWindow w) {
+        Map<String, String> f = new LinkedHashMap<>();
+        f.put("level", JsonText.number(w.level()));
+        f.put("width", JsonText.number(w.width()));
         return JsonText.inlineObject(f);
     }
 

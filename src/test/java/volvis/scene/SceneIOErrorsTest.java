@@ -102,7 +102,22 @@ class SceneIOErrorsTest {
                 bad("{" + V + "'spacing': [1, 1, 1e-320]}", "'spacing[2]'", "got 1e-320"),
                 bad("{" + V + "'mode': '" + "mip".repeat(10_000) + "'}", "unknown mode 'mipmipmip", "…' (expected slicer"),
                 bad("{" + V + "'" + "k".repeat(5_000) + "': 1}", "unknown key 'kkkk", "…' at top level"),
-                bad("{" + V + "'shading': {'model': 'ph\\u0001ong'}}", "unknown shading model 'ph\\x01ong'"));
+                bad("{" + V + "'shading': {'model': 'ph\\u0001ong'}}", "unknown shading model 'ph\\x01ong'"),
+                bad("{" + V + "'slice': {'axis': 'w'}}", "'slice.axis'", "unknown slice axis 'w' (expected view, x, y or z)"),
+                bad("{" + V + "'slice': {'axis': 'X'}}", "'slice.axis'", "unknown slice axis 'X'"),
+                bad("{" + V + "'slice': {'axis': 2}}", "'slice.axis' must be a string, got number"),
+                bad("{" + V + "'slice': {'position': '3'}}", "'slice.position' must be a number, got string"),
+                bad("{" + V + "'slice': {'position': 1e400}}", "'slice.position' must be a finite number"),
+                bad("{" + V + "'slice': {'axis': 'z', 'offset': 3}}", "unknown key 'offset' in slice", "known: axis, position"),
+                bad("{" + V + "'slice': 'z'}", "'slice' must be an object, got string"),
+                bad("{" + V + "'window': {'level': 100, 'width': 0}}", "'window.width' must be > 0, got 0"),
+                bad("{" + V + "'window': {'level': 100, 'width': -5}}", "'window.width' must be > 0, got -5"),
+                bad("{" + V + "'window': {'level': 100}}", "missing required key 'width' in window"),
+                bad("{" + V + "'window': {'width': 100}}", "missing required key 'level' in window"),
+                bad("{" + V + "'window': {'level': null, 'width': 100}}", "'window.level' must be a number, got null"),
+                bad("{" + V + "'window': {'level': 1, 'width': 1, 'center': 1}}", "unknown key 'center' in window",
+                        "known: level, width"),
+                bad("{" + V + "'windw': {'level': 1, 'width': 1}}", "unknown key 'windw'", "did you mean 'window'?"));
     }
 
     @Test

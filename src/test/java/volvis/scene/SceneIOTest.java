@@ -166,9 +166,9 @@ class SceneIOTest {
                 .mode(mode)
                 .interpolation(Filter.TRICUBIC);
         switch (mode) {
-            case SLICER -> b.mapping(Mapping.TRANSFER_FUNCTION).transferFunction(tf);
+            case SLICER -> b.mapping(Mapping.TRANSFER_FUNCTION).transferFunction(tf).slice(new Slice(SliceAxis.Y, -12.25));
             case MIP -> b.step(0.25).mapping(Mapping.TRANSFER_FUNCTION).transferFunction(tf);
-            case LMIP -> b.step(0.1).lmipThreshold(0.8);
+            case LMIP -> b.step(0.1).lmipThreshold(0.8).window(new GrayWindow(700.5, 1300));
             case COMPOSITE -> b.step(0.5).transferFunction(tf).shading(new Shading(ShadingModel.PHONG, 0.2, 0.6, 0.3, 32));
             case ISOSURFACE -> b.step(0.3).iso(new IsoSettings(1234.5, new Color3(1, 0.5, 0), false))
                     .shading(Shading.of(ShadingModel.SCHLICK));
@@ -203,18 +203,24 @@ class SceneIOTest {
         // a scene that carries every setting, switched through the modes
         Scene full = sceneFor(Mode.COMPOSITE).toBuilder().mapping(Mapping.TRANSFER_FUNCTION).lmipThreshold(0.5)
                 .iso(new IsoSettings(3.0, Color3.WHITE, true)).levoy(new LevoySettings(1, 1, 1, Color3.WHITE))
-                .kniss(new KnissSettings(1, 1, 0, 1, 1, Color3.WHITE)).build();
-        assertModeKeys(full, Mode.SLICER, always, "transferFunction", "mapping");
+                .kniss(new KnissSettings(1, 1, 0, 1, 1, Color3.WHITE)).slice(new Slice(SliceAxis.Z, 3))
+                .window(new GrayWindow(100, 50)).build();
+        assertModeKeys(full, Mode.SLICER, always, "transferFunction", "mapping", "slice");
         assertModeKeys(full, Mode.MIP, always, "step", "transferFunction", "mapping");
         assertModeKeys(full, Mode.LMIP, always, "step", "transferFunction", "mapping", "lmip");
         assertModeKeys(full, Mode.COMPOSITE, always, "step", "transferFunction", "shading");
         assertModeKeys(full, Mode.ISOSURFACE, always, "step", "iso", "shading");
         assertModeKeys(full, Mode.LEVOY, always, "step", "levoy", "shading");
         assertModeKeys(full, Mode.KNISS, always, "step", "kniss", "shading");
-        // gray mapping reads no transfer function
+        // gray mapping reads no transfer function, but the window
         Scene gray = full.toBuilder().mapping(Mapping.GRAY).build();
-        assertModeKeys(gray, Mode.SLICER, always, "mapping");
-        assertModeKeys(gray, Mode.LMIP, always, "step", "mapping", "lmip");
+        assertModeKeys(gray, Mode.SLICER, always, "mapping", "slice", "window");
+        assertModeKeys(gray, Mode.MIP, always, "step", "mapping", "window");
+        assertModeKeys(gray, Mode.LMIP, always, "step", "mapping", "lmip", "window");
+        assertModeKeys(gray, Mode.COMPOSITE, always, "step", "transferFunction", "shading");
+        // the default slice and an unset window are left out
+        Scene plain = gray.toBuilder().slice(Slice.DEFAULT).window(null).build();
+        assertModeKeys(plain, Mode.SLICER, always, "mapping");
     }
 
     private static void assertModeKeys(Scene s, Mode mode, Set<String> always, String... extra) {
