@@ -5,10 +5,13 @@ import java.util.concurrent.ForkJoinPool;
 import java.util.function.IntConsumer;
 import java.util.stream.IntStream;
 import volvis.scene.Color3;
+import volvis.scene.GrayWindow;
 import volvis.scene.Mapping;
 import volvis.scene.Mode;
 import volvis.scene.Scene;
 import volvis.scene.Shading;
+import volvis.scene.Slice;
+import volvis.scene.SliceAxis;
 import volvis.scene.TransferFunction;
 import volvis.volume.Volume;
 
@@ -241,8 +244,8 @@ public final class ReferenceRenderer {
                 image.normals()[3 * p + 2] = Double.NaN;
             }
             if (scene.mode() == Mode.SLICER) {
-                double[] q = camera.pixelPoint(px, py);
-                if (ReferenceBox.contains(q, extent)) {
+                double[] q = slicePoint(camera.pixelPoint(px, py), camera.direction());
+                if (q != null && ReferenceBox.contains(q, extent)) {
                     map(field.value(q[0], q[1], q[2]));
                 }
             } else {
@@ -258,6 +261,27 @@ public final class ReferenceRenderer {
                 }
             }
             System.arraycopy(pixel, 0, image.rgb(), 3 * p, 3);
+        }
+
+        /**
+         * The slicer's point for the ray o + t·d, or null where there is none. Axis view: o itself moved along W
+         * by the position (SCENE.md: in orthographic P moves within the shifted plane). Axis x, y or z: where the
+         * ray meets the plane {x : x_axis = position}, none where it runs parallel to the plane.
+         */
+        double[] slicePoint(double[] o, double[] d) {
+            Slice slice = scene.slice();
+            double position = slice.position();
+            if (slice.axis() == SliceAxis.VIEW) {
+                return new double[] {o[0] + position * w[0], o[1] + position * w[1], o[2] + position * w[2]};
+            }
+            int axis = slice.axis().index();
+            if (d[axis] == 0) {
+                return null;
+            }
+            double t = (position - o[axis]) / d[axis];
+            double[] q = {o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]};
+            q[axis] = position; // the point lies on the plane by definition
+            return q;
         }
 
         double mip(Ray ray) {
@@ -290,8 +314,15 @@ public final class ReferenceRenderer {
         /** Slicer, MIP and LMIP colouring: gray (opaque) or the TF's colour over the background. */
         void map(double value) {
             if (scene.mapping() == Mapping.GRAY) {
-                double max = field.maxValue();
-                double grey = max == 0 ? 0 : value / max;
+                double grey;
+                GrayWindow window = scene.window();
+                if (window == null) {
+                    double max = field.maxValue();
+                    grey = max == 0 ? 0 : value / max;
+                } else {
+                    double low = window.level() - window.width() / 2;
+                    grey = Math.min(1, Math.max(0, (value - low) / window.width()));
+                }
                 pixel[0] = grey;
                 pixel[1] = grey;
                 pixel[2] = grey;

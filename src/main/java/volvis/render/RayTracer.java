@@ -12,6 +12,8 @@ final class RayTracer {
     private final RayFunction function;
     private final RayFunction primer;
     private final boolean planar;
+    /** The slicer's plane where it is not the default view plane through the centre; else null. */
+    private final SlicePlane slicePlane;
     private final double step;
     private final double invSx;
     private final double invSy;
@@ -33,6 +35,7 @@ final class RayTracer {
         this.function = function;
         this.primer = function.primer();
         this.planar = function.samplesPlane();
+        this.slicePlane = planar ? SlicePlane.of(frame.scene.slice()) : null;
         this.step = frame.step;
         this.invSx = 1 / frame.volume.spacing(0);
         this.invSy = 1 / frame.volume.spacing(1);
@@ -47,7 +50,7 @@ final class RayTracer {
         double[] p = origin;
         camera.worldFromImage(x, y, p);
         if (planar) {
-            if (camera.contains(p[0], p[1], p[2])) {
+            if ((slicePlane == null || slicePlane.meet(p, dirX, dirY, dirZ)) && camera.contains(p[0], p[1], p[2])) {
                 function.trace(p[0] * invSx, p[1] * invSy, p[2] * invSz, 0, 0, 0, 1, rgb);
             } else {
                 background(rgb);
