@@ -2,6 +2,7 @@ package volvis.render;
 
 import volvis.scene.Color3;
 import volvis.scene.ControlPoint;
+import volvis.scene.GrayWindow;
 import volvis.scene.IsoSettings;
 import volvis.scene.KnissSettings;
 import volvis.scene.LevoySettings;
@@ -10,6 +11,8 @@ import volvis.scene.Mode;
 import volvis.scene.Scene;
 import volvis.scene.Shading;
 import volvis.scene.ShadingModel;
+import volvis.scene.Slice;
+import volvis.scene.SliceAxis;
 import volvis.scene.TransferFunction;
 import volvis.scene.View;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -188,6 +191,86 @@ class RendererVsReferenceTest {
             }
         }
         return tests.stream().map(t -> t);
+    }
+
+    /**
+     * The slicer's planes and the gray window against the reference: each axis at positions outside the box, on
+     * its faces and inside, seen face on, obliquely and along the plane (every ray parallel: all background); the
+     * view plane moved both ways; a window narrower than the data in slicer, MIP and LMIP. A scene that must
+     * show something is checked to show something; one that must not, to be the background everywhere.
+     */
+    @TestFactory
+    Stream<DynamicNode> slicesAndWindows() throws IOException {
+        List<DynamicTest> tests = new ArrayList<>();
+        List<Volume> volumes = new ArrayList<>(List.of(ReferenceVolumes.randomSmooth(20, 42),
+                ReferenceVolumes.anisotropic()));
+        if (Files.isDirectory(ReferenceVolumes.realDatasets())) {
+            volumes.add(ReferenceVolumes.readReal("ct_vtk_headsq_64x64x93_uint16", 2));
+        }
+        Filter[] filters = {Filter.TRILINEAR, Filter.NEAREST, Filter.TRICUBIC};
+        int rotation = 0;
+        for (Volume v : volumes) {
+            Scene.Builder base = Scene.builder(Path.of(v.name())).image(40, 40).background(BACKGROUND).mode(Mode.SLICER);
+            for (SliceAxis axis : new SliceAxis[] {SliceAxis.X, SliceAxis.Y, SliceAxis.Z}) {
+                int a = axis.index();
+                double e = v.extent(a);
+                // face on (the view along the axis), oblique, and along the plane
+                View faceOn = a == 0 ? new View(90, 0, 0, 1, 0, 0) : a == 1 ? new View(0, 90, 0, 1, 0, 0) : View.DEFAULT;
+                View along = a == 0 ? View.DEFAULT : a == 1 ? new View(90, 0, 0, 1, 0, 0) : new View(90, 0, 0, 1, 0, 0);
+                View oblique = new View(35 + 20 * a, 25 - 15 * a, 10, 1.2, 0.4, -0.3);
+                for (double position : new double[] {-0.5 * e, 0, 0.37 * e, 0.5 * e, e, 1.01 * e}) {
+                    boolean inBox = position >= 0 && position <= e;
+                    for (View view : new View[] {faceOn, oblique}) {
+                        Filter filter = filters[rotation++ % filters.length];
+                        Scene sc = base.view(view).interpolation(filter).slice(new Slice(axis, position)).build();
+                        tests.add(sliceTest(v, sc, inBox));
+                    }
+                    tests.add(sliceTest(v, base.view(along).interpolation(Filter.TRILINEAR)
+                            .slice(new Slice(axis, position)).build(), false));
+                }
+            }
+            double d = Math.sqrt(v.extent(0) * v.extent(0) + v.extent(1) * v.extent(1) + v.extent(2) * v.extent(2));
+            for (double position : new double[] {-0.3 * d, 0.15 * d, 0.51 * d}) {
+                Scene sc = base.view(new View(-40, 30, 0, 1, 0, 0)).interpolation(Filter.TRILINEAR)
+                        .slice(new Slice(SliceAxis.VIEW, position)).build();
+                tests.add(sliceTest(v, sc, position < 0.5 * d));
+            }
+            // a window over the middle third of the range: the rest clamps to black and white
+            GrayWindow window = new GrayWindow((v.min() + v.max()) / 2.0, Math.max(1, (v.max() - v.min()) / 3.0));
+            for (Mode mode : new Mode[] {Mode.SLICER, Mode.MIP, Mode.LMIP}) {
+                Scene sc = base.mode(mode).view(new View(30, 15, 0, 1, 0, 0)).interpolation(Filter.TRILINEAR)
+                        .slice(mode == Mode.SLICER ? new Slice(SliceAxis.Z, 0.6 * v.extent(2)) : Slice.DEFAULT)
+                        .window(window).build();
+                tests.add(sliceTest(v, sc, true));
+                tests.add(sliceTest(v, sc.toBuilder().mapping(Mapping.TRANSFER_FUNCTION).build(), true));
+            }
+            base.mode(Mode.SLICER).window(null);
+        }
+        return tests.stream().map(t -> t);
+    }
+
+    private static int channel(double x) {
+        return (int) Math.round(255 * x);
+    }
+
+    private static DynamicTest sliceTest(Volume v, Scene sc, boolean shows) {
+        String label = v.name() + " " + sc.mode().key() + " " + sc.slice().axis() + " " + sc.slice().position() + " "
+                + sc.view().azimuth() + "/" + sc.view().elevation() + " " + sc.interpolation().key()
+                + (sc.window() == null ? "" : " window " + sc.window().level() + "/" + sc.window().width()) + " "
+                + sc.mapping().key();
+        return DynamicTest.dynamicTest(label, () -> {
+            ReferenceComparison result = compare(label, v, sc, options(), MEAN_LIMIT);
+            if (shows) {
+                assertTrue(result.unlikeBackground() >= MIN_SHOWN * result.pixels(), label + " shows too little: "
+                        + result.summary());
+            } else {
+                assertTrue(result.unlikeBackground() == 0, label + " must show only the background: " + result.summary());
+                int bg = 0xFF000000 | channel(BACKGROUND.r()) << 16 | channel(BACKGROUND.g()) << 8 | channel(BACKGROUND.b());
+                for (int argb : new RaycastRenderer(v).render(sc, options())) {
+                    org.junit.jupiter.api.Assertions.assertEquals(bg, argb, label + ": the renderer shows only the background");
+                }
+            }
+        });
     }
 
     /**
