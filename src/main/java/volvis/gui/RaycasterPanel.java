@@ -54,6 +54,7 @@ public final class RaycasterPanel extends JPanel implements ViewerState.Listener
     private final JCheckBox adaptive = new JCheckBox("adapt block to target", true);
     private final JSpinner targetMillis = spinner(InteractiveSettings.DEFAULT_TARGET_MILLIS, 5, 1000, 5);
     private final JLabel timing = new JLabel("-");
+    private final SlicerControls slicerControls;
     private boolean updating;
 
     public RaycasterPanel(ViewerState state, InteractiveSettings interactive) {
@@ -76,6 +77,8 @@ public final class RaycasterPanel extends JPanel implements ViewerState.Listener
         mg.add(mappedTf);
         section(row++, "Slicer / MIP / LMIP", grid(new JLabel("mapping"), gray, new JLabel(""), mappedTf,
                 new JLabel("LMIP threshold"), lmipThreshold));
+        slicerControls = new SlicerControls(state);
+        add(slicerControls, sectionConstraints(row++));
         section(row++, "Interaction", grid(new JLabel(""), interactiveOn, new JLabel("step ×"), stepMultiplier,
                 new JLabel("block k×k"), blockSize, new JLabel(""), adaptive, new JLabel("target ms"), targetMillis,
                 new JLabel("last frame"), timing));
@@ -123,6 +126,11 @@ public final class RaycasterPanel extends JPanel implements ViewerState.Listener
             targetMillis.setEnabled(adaptive.isSelected());
         });
         targetMillis.addChangeListener(e -> interactive.setTargetMillis(number(targetMillis)));
+    }
+
+    /** The slice and window controls. */
+    public SlicerControls slicerControls() {
+        return slicerControls;
     }
 
     /** Selects a mode as the radio button would. */
@@ -191,12 +199,16 @@ public final class RaycasterPanel extends JPanel implements ViewerState.Listener
 
     private void section(int row, String title, JComponent content) {
         content.setBorder(BorderFactory.createTitledBorder(title));
+        add(content, sectionConstraints(row));
+    }
+
+    private static GridBagConstraints sectionConstraints(int row) {
         GridBagConstraints g = new GridBagConstraints();
         g.gridy = row;
         g.fill = GridBagConstraints.HORIZONTAL;
         g.weightx = 1;
         g.insets = new Insets(2, 2, 2, 2);
-        add(content, g);
+        return g;
     }
 
     private static JPanel grid(JComponent... cells) {
