@@ -27,7 +27,7 @@ public final class RawLayoutDialog {
     public static Optional<RawLayout> ask(Component parent, Path file) throws IOException {
         String fileName = file.getFileName().toString();
         long fileSize = Files.size(file);
-        List<RawLayout> guesses = VolumeIO.guessRawLayouts(file);
+        List<RawLayout> guesses = VolumeIO.guessRawLayouts(file).stream().map(volvis.volume.RankedLayout::layout).toList();
         RawLayout guess = guesses.isEmpty()
                 ? new RawLayout(new int[] {2, 2, 2}, VoxelType.UINT8, ByteOrder.LITTLE_ENDIAN, 0) : guesses.get(0);
         int[] d = guess.dims();

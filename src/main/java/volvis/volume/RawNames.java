@@ -1,13 +1,9 @@
 package volvis.volume;
 
 import java.io.IOException;
-import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.LinkedHashSet;
-import java.util.List;
 import java.util.Locale;
 import java.util.Set;
 import java.util.regex.Matcher;
@@ -15,8 +11,7 @@ import java.util.regex.Pattern;
 
 /**
  * Layouts from file names, as public volume collections name them: {@code carp_256x256x512_uint16.raw},
- * {@code head_128x128x112.raw}, optionally with a byte-order token ({@code _be}, {@code _le}); and
- * candidate layouts guessed from a file's size for the GUI's raw dialog.
+ * {@code head_128x128x112.raw}, optionally with a byte-order token ({@code _be}, {@code _le}).
  */
 final class RawNames {
     private static final Pattern DIMS = Pattern.compile("(?<![0-9])([0-9]{1,10})[xX]([0-9]{1,10})[xX]([0-9]{1,10})(?![0-9])");
@@ -28,7 +23,6 @@ final class RawNames {
             "float", "float32", "float64", "double", "f32", "f64");
     private static final Set<String> BIG = Set.of("be", "msb", "big", "bigendian");
     private static final Set<String> LITTLE = Set.of("le", "lsb", "little", "littleendian");
-    private static final int MAX_GUESSES = 12;
 
     /** What a name says: dims, type and order (each null where the name says nothing), and a problem (null: none). */
     record Parsed(int[] dims, VoxelType type, ByteOrder order, String problem) {
@@ -104,71 +98,6 @@ final class RawNames {
             return type == null ? null : new RawLayout(p.dims(), type, p.orderOrDefault(), 0);
         } catch (IOException | IllegalArgumentException e) {
             return null;
-        }
-    }
-
-    /**
-     * Candidates, most plausible first: the name's layout; dims stored in a small leading header
-     * (3 × uint16 as in TU Wien .dat, or 3 × int32) that match the size; cubes; power-of-two square
-     * slices; cubes after a short header (the leftover bytes). All little-endian.
-     */
-    static List<RawLayout> guesses(Path file) throws IOException {
-        long size = Files.size(file);
-        Set<RawLayout> out = new LinkedHashSet<>();
-        RawLayout named = layout(file);
-        if (named != null) {
-            out.add(named);
-        }
-        byte[] head = HeaderFields.readPrefix(file, 12);
-        if (head.length >= 6) {
-            int[] dims16 = DatReader.headerDims(head); // a .dat-like header of three uint16
-            long[] shortDims = {dims16[0], dims16[1], dims16[2]};
-            ByteBuffer b = ByteBuffer.wrap(head).order(ByteOrder.LITTLE_ENDIAN);
-            long[] intDims = head.length == 12 ? new long[] {b.getInt(0), b.getInt(4), b.getInt(8)} : null;
-            for (VoxelType t : VoxelType.values()) {
-                addIfFits(out, shortDims, t, 6, size);
-                if (intDims != null) {
-                    addIfFits(out, intDims, t, 12, size);
-                }
-            }
-        }
-        for (VoxelType t : VoxelType.values()) {
-            long n = size / t.bytesPerVoxel();
-            long c = Math.round(Math.cbrt(n));
-            addIfFits(out, new long[] {c, c, c}, t, 0, size);
-        }
-        for (VoxelType t : VoxelType.values()) {
-            for (long s = 32; s <= 2048; s *= 2) {
-                long slice = s * s * t.bytesPerVoxel();
-                if (size % slice == 0 && size / slice <= 4 * s) {
-                    addIfFits(out, new long[] {s, s, size / slice}, t, 0, size);
-                }
-            }
-        }
-        for (VoxelType t : VoxelType.values()) {
-            long c = (long) Math.floor(Math.cbrt((double) size / t.bytesPerVoxel()));
-            long header = size - c * c * c * t.bytesPerVoxel();
-            if (header > 0 && header <= 4096) {
-                addIfFits(out, new long[] {c, c, c}, t, header, size);
-            }
-        }
-        List<RawLayout> list = new ArrayList<>(out);
-        return list.size() > MAX_GUESSES ? List.copyOf(list.subList(0, MAX_GUESSES)) : List.copyOf(list);
-    }
-
-    private static void addIfFits(Set<RawLayout> out, long[] d, VoxelType t, long header, long size) {
-        for (long v : d) {
-            if (v < 2 || v > 65535) {
-                return; // degenerate axes are no useful guess
-            }
-        }
-        if (header + d[0] * d[1] * d[2] * t.bytesPerVoxel() == size) {
-            int[] dims = {(int) d[0], (int) d[1], (int) d[2]};
-            try {
-                out.add(new RawLayout(dims, t, ByteOrder.LITTLE_ENDIAN, header));
-            } catch (IllegalArgumentException tooLarge) {
-                // beyond the largest volume: not a candidate
-            }
         }
     }
 }

@@ -165,13 +165,16 @@ public final class VolumeIO {
     }
 
     /**
-     * Candidate layouts for a headerless file, most plausible first (at most a dozen): the name's layout,
-     * dims found in a small leading header (3 × uint16 or 3 × int32) that explain the size, cubes, square
-     * power-of-two slices, and cubes after a short header. All little-endian; for a raw-file dialog.
+     * Every layout a headerless file's size allows (plausible header sizes, uint8 and uint16 in both byte
+     * orders, dims within {@link RawLayoutCandidates}' aspect bounds), the most plausible first: ranked by how
+     * smooth the data is along rows, between rows and between slices under each ({@link RawLayoutGuesser}).
+     * Empty when no layout fits the size.
      */
-    public static List<RawLayout> guessRawLayouts(Path file) throws IOException {
-        requireFile(file);
-        return RawNames.guesses(file);
+    public static List<RankedLayout> guessRawLayouts(Path file) throws IOException {
+        return reading(file, () -> {
+            requireFile(file);
+            return RawLayoutGuesser.rank(file);
+        });
     }
 
     private static void requireFile(Path file) throws VolumeFormatException {

@@ -206,22 +206,26 @@ class VolumeIOSyntheticTest {
 
     @Test
     void guessRawLayoutsFindsCubesSlicesAndLeadingDims() throws IOException {
-        List<RawLayout> cube = VolumeIO.guessRawLayouts(write(dir, "cube.bin", new byte[16 * 16 * 16]));
+        List<RawLayout> cube = layouts(VolumeIO.guessRawLayouts(write(dir, "cube.bin", new byte[16 * 16 * 16])));
         assertEquals(new RawLayout(new int[] {16, 16, 16}, VoxelType.UINT8, ByteOrder.LITTLE_ENDIAN, 0), cube.get(0));
         assertFalse(cube.contains(new RawLayout(new int[] {64, 64, 1}, VoxelType.UINT8, ByteOrder.LITTLE_ENDIAN, 0)),
                 "degenerate axes are not offered");
-        List<RawLayout> slices = VolumeIO.guessRawLayouts(write(dir, "slices.bin", new byte[2 * 64 * 64 * 10]));
+        List<RawLayout> slices = layouts(VolumeIO.guessRawLayouts(write(dir, "slices.bin", new byte[2 * 64 * 64 * 10])));
         assertTrue(slices.contains(new RawLayout(new int[] {64, 64, 10}, VoxelType.UINT16, ByteOrder.LITTLE_ENDIAN, 0)));
         assertTrue(slices.contains(new RawLayout(new int[] {64, 64, 20}, VoxelType.UINT8, ByteOrder.LITTLE_ENDIAN, 0)));
         byte[] dat = concat(shorts(ByteOrder.LITTLE_ENDIAN, (short) 5, (short) 4, (short) 3), u16(N, ByteOrder.LITTLE_ENDIAN));
-        List<RawLayout> leading = VolumeIO.guessRawLayouts(write(dir, "noext", dat));
+        List<RawLayout> leading = layouts(VolumeIO.guessRawLayouts(write(dir, "noext", dat)));
         assertEquals(new RawLayout(DIMS, VoxelType.UINT16, ByteOrder.LITTLE_ENDIAN, 6), leading.get(0));
         assertSignal16(VolumeIO.readRaw(dir.resolve("noext"), leading.get(0)));
-        List<RawLayout> headed = VolumeIO.guessRawLayouts(write(dir, "headed.img", new byte[20 + 12 * 12 * 12]));
+        List<RawLayout> headed = layouts(VolumeIO.guessRawLayouts(write(dir, "headed.img", new byte[20 + 12 * 12 * 12])));
         assertTrue(headed.contains(new RawLayout(new int[] {12, 12, 12}, VoxelType.UINT8, ByteOrder.LITTLE_ENDIAN, 20)));
         for (RawLayout l : headed) {
             assertEquals(20 + 1728, l.headerBytes() + l.payloadBytes(), "every guess explains the size: " + l);
         }
+    }
+
+    private static List<RawLayout> layouts(List<RankedLayout> ranked) {
+        return ranked.stream().map(RankedLayout::layout).toList();
     }
 
     @Test
