@@ -13,6 +13,7 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
 import volvis.volume.ChannelCountMismatchException;
+import volvis.volume.RankedLayout;
 import volvis.volume.RawLayout;
 import volvis.volume.ValueMapping;
 import volvis.volume.Volume;
@@ -20,11 +21,14 @@ import volvis.volume.VolumeFormat;
 import volvis.volume.VolumeIO;
 import volvis.volume.VoxelType;
 
-/** {@code volvis info FILE [--json]}: what a volume file holds, as text or as one JSON object. */
+/**
+ * {@code volvis info FILE [--json]}: what a volume file holds, as text or as one JSON object; for a headerless
+ * file that nothing describes, its likeliest layouts.
+ */
 final class InfoCommand implements Command {
-    static final String USAGE = "info FILE [--json] [--single-channel] [--dims X,Y,Z [--type uint8|uint16] [--endian little|big] [--offset N]]";
-
-    private static final Set<String> RAW_OPTIONS = Set.of("--dims", "--type", "--endian", "--offset");
+    static final String USAGE = "info FILE [--json] [--single-channel] " + RawLayoutOptions.USAGE;
+    /** How many candidate layouts a headerless file without a layout gets listed. */
+    static final int LISTED = 20;
 
     @Override
     public String name() {
@@ -38,10 +42,13 @@ final class InfoCommand implements Command {
 
     @Override
     public int run(List<String> tokens, PrintStream out, PrintStream err) throws IOException {
-        Args args = Args.parse(tokens, RAW_OPTIONS, Set.of("--json", "--single-channel"), Map.of(), USAGE);
+        Args args = Args.parse(tokens, RawLayoutOptions.OPTIONS, Set.of("--json", "--single-channel"), Map.of(), USAGE);
         Path file = Path.of(args.onlyPositional("FILE"));
-        RawLayout layout = rawLayout(args, file);
+        RawLayout layout = RawLayoutOptions.from(args, file);
         Command.requireFile(file, "the volume to inspect");
+        if (layout == null && RawLayoutOptions.layoutUnknown(file)) {
+            return listLayouts(file, args.has("--json"), out, err);
+        }
         Volume volume;
         try {
             volume = layout != null ? VolumeIO.readRaw(file, layout)
@@ -55,42 +62,48 @@ final class InfoCommand implements Command {
         return 0;
     }
 
-    /** The layout the raw options give, or null when none is given (the reader then works it out). */
-    private static RawLayout rawLayout(Args args, Path file) {
-        boolean anyRaw = RAW_OPTIONS.stream().anyMatch(args::has);
-        if (!anyRaw) {
-            return null;
+    /**
+     * A headerless file that nothing describes: the likeliest layouts on stdout, best first, one per line (or as
+     * one JSON object), and status 2 with how to pick one.
+     */
+    private static int listLayouts(Path file, boolean asJson, PrintStream out, PrintStream err) throws IOException {
+        List<RankedLayout> ranked = VolumeIO.guessRawLayouts(file);
+        List<RankedLayout> shown = ranked.subList(0, Math.min(LISTED, ranked.size()));
+        if (asJson) {
+            out.println(layoutsJson(file, ranked.size(), shown));
+        } else {
+            for (RankedLayout r : shown) {
+                out.println(RawLayoutOptions.describe(r.layout())
+                        + String.format(Locale.ROOT, "  roughness %.3f", r.roughness()));
+            }
         }
-        if (!args.has("--dims")) {
-            throw args.problem("--type, --endian and --offset describe a headerless file and need --dims");
+        String listed = ranked.size() + " layouts fit its size, "
+                + (shown.size() < ranked.size() ? "the " + shown.size() + " likeliest" : "all") + " listed on stdout, best first";
+        err.println(Main.oneLine("volvis info: " + RawLayoutOptions.unknownLayoutMessage(file, ranked, listed)));
+        return Main.BAD_INPUT;
+    }
+
+    private static String layoutsJson(Path file, int count, List<RankedLayout> shown) {
+        JsonObject o = new JsonObject();
+        o.addProperty("file", file.toString());
+        o.addProperty("format", VolumeFormat.RAW.key());
+        o.addProperty("layouts", count);
+        JsonArray candidates = new JsonArray();
+        for (RankedLayout r : shown) {
+            JsonObject c = new JsonObject();
+            JsonArray dims = new JsonArray();
+            for (int d : r.layout().dims()) {
+                dims.add(d);
+            }
+            c.add("dims", dims);
+            c.addProperty("type", r.layout().type().key());
+            c.addProperty("endian", r.layout().byteOrder() == ByteOrder.BIG_ENDIAN ? "big" : "little");
+            c.addProperty("offset", r.layout().headerBytes());
+            c.addProperty("roughness", r.roughness());
+            candidates.add(c);
         }
-        int[] dims = args.dimsValue("--dims");
-        VoxelType type;
-        try {
-            type = VoxelType.fromKey(args.value("--type") == null ? "uint8" : args.value("--type"));
-        } catch (IllegalArgumentException e) {
-            throw args.problem("--type: " + e.getMessage());
-        }
-        String endian = args.value("--endian") == null ? "little" : args.value("--endian");
-        ByteOrder order = switch (endian) {
-            case "little" -> ByteOrder.LITTLE_ENDIAN;
-            case "big" -> ByteOrder.BIG_ENDIAN;
-            default -> throw args.problem("--endian must be little or big, got '" + endian + "'");
-        };
-        long offset;
-        try {
-            offset = args.value("--offset") == null ? 0 : Long.parseLong(args.value("--offset").trim());
-        } catch (NumberFormatException e) {
-            throw args.problem("--offset must be an integer number of bytes, got '" + args.value("--offset") + "'");
-        }
-        if (offset < 0) {
-            throw args.problem("--offset must be >= 0, got " + offset);
-        }
-        try {
-            return new RawLayout(dims, type, order, offset);
-        } catch (IllegalArgumentException e) {
-            throw args.problem("--dims " + args.value("--dims").trim() + " for " + file + ": " + e.getMessage());
-        }
+        o.add("candidates", candidates);
+        return new Gson().toJson(o);
     }
 
     static String json(Path file, String format, Volume v) {

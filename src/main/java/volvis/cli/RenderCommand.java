@@ -21,6 +21,7 @@ import volvis.scene.SceneFormatException;
 import volvis.scene.SceneIO;
 import volvis.render.UnrenderableSceneException;
 import volvis.volume.MemoryCheck;
+import volvis.volume.RawLayout;
 import volvis.volume.Volume;
 import volvis.volume.VolumeIO;
 
@@ -29,12 +30,13 @@ import volvis.volume.VolumeIO;
  * scene file (SCENE.md) at full quality. With {@code --repeat N} it renders once to warm up, then N timed
  * frames, and prints one summary line; {@code -o} is then optional. {@code --early-termination} moves the
  * accumulated opacity at which composite rays stop (for comparisons with renderers that stop earlier);
- * {@code --gradients stored|per-sample} fixes where gradients come from (for measurements: the pixels are the same).
+ * {@code --gradients stored|per-sample} fixes where gradients come from (for measurements: the pixels are the same);
+ * {@code --dims} and the other raw options give the layout of a headerless volume whose name does not.
  * A long frame shows its progress on stderr ({@link ProgressLine}); Ctrl+C stops it without writing a file.
  */
 final class RenderCommand implements Command {
     static final String USAGE = "render SCENE.json -o OUT.png [--threads T] [--repeat N] [--early-termination A]"
-            + " [--gradients auto|stored|per-sample]";
+            + " [--gradients auto|stored|per-sample] " + RawLayoutOptions.USAGE;
 
     @Override
     public String name() {
@@ -48,8 +50,10 @@ final class RenderCommand implements Command {
 
     @Override
     public int run(List<String> tokens, PrintStream out, PrintStream err) throws IOException {
-        Args args = Args.parse(tokens, Set.of("--output", "--threads", "--repeat", "--early-termination", "--gradients"), Set.of(),
-                Map.of("-o", "--output"), USAGE);
+        Set<String> declared = new java.util.HashSet<>(Set.of("--output", "--threads", "--repeat", "--early-termination",
+                "--gradients"));
+        declared.addAll(RawLayoutOptions.OPTIONS);
+        Args args = Args.parse(tokens, declared, Set.of(), Map.of("-o", "--output"), USAGE);
         Path sceneFile = Path.of(args.onlyPositional("SCENE.json"));
         int threads = args.intValue("--threads", Runtime.getRuntime().availableProcessors(), 1);
         int repeat = args.intValue("--repeat", 0, 1);
@@ -65,7 +69,7 @@ final class RenderCommand implements Command {
 
         Scene scene = SceneIO.read(Command.requireFile(sceneFile, "the scene file"));
         checkImageMemory(scene, sceneFile);
-        Volume volume = VolumeIO.read(Command.requireFile(scene.volume(), "the volume named by " + sceneFile));
+        Volume volume = readVolume(scene.volume(), sceneFile, args);
         RaycastRenderer renderer = new RaycastRenderer(volume);
         RenderOptions options = RenderOptions.full().withThreads(threads).withEarlyTermination(earlyTermination)
                 .withGradientStorage(gradients);
@@ -111,6 +115,24 @@ final class RenderCommand implements Command {
             interruptible.close();
         }
         return 0;
+    }
+
+    /**
+     * The scene's volume: with the layout the raw options give, if any (the scene's spacing, else 1, 1, 1); a
+     * headerless file that nothing describes is refused with the likeliest layout to give.
+     */
+    private static Volume readVolume(Path file, Path sceneFile, Args args) throws IOException {
+        Command.requireFile(file, "the volume named by " + sceneFile);
+        RawLayout layout = RawLayoutOptions.from(args, file);
+        if (layout != null) {
+            return VolumeIO.readRaw(file, layout);
+        }
+        if (RawLayoutOptions.layoutUnknown(file)) {
+            List<volvis.volume.RankedLayout> ranked = VolumeIO.guessRawLayouts(file);
+            throw new IOException(RawLayoutOptions.unknownLayoutMessage(file, ranked, "'volvis info " + file
+                    + "' lists the likeliest of the " + ranked.size() + " layouts that fit its size"));
+        }
+        return VolumeIO.read(file);
     }
 
     /** Fails before the (possibly long) render when the PNG could not be written anyway. */

@@ -27,14 +27,14 @@ import org.junit.jupiter.params.provider.MethodSource;
  * truth is each volume's sidecar (dims, type, byte order); the copy is its {@code .raw} bytes, or the voxels
  * of whatever file holds it, written out here. 16-bit volumes are also tried byte-swapped.
  */
-class RawLayoutGuesserRealDataTest {
+public class RawLayoutGuesserRealDataTest {
     static final Path REAL = Path.of("..", "shared", "datasets", "real");
 
     @TempDir
     Path dir;
 
     /** Every volume in the folder, by the name its files share (NAME.raw, NAME.fld, NAME.json, …). */
-    static List<String> volumes() throws IOException {
+    public static List<String> volumes() throws IOException {
         Assumptions.assumeTrue(Files.isDirectory(REAL), "shared datasets not present at " + REAL);
         TreeSet<String> names = new TreeSet<>();
         try (Stream<Path> files = Files.list(REAL)) {
@@ -46,7 +46,7 @@ class RawLayoutGuesserRealDataTest {
     }
 
     /** The truth: the sidecar's dims and type, read in the byte order {@code order}, from byte 0. */
-    static RawLayout truth(String name, ByteOrder order) throws IOException {
+    public static RawLayout truth(String name, ByteOrder order) throws IOException {
         JsonObject json = JsonParser.parseString(Files.readString(REAL.resolve(name + ".json"))).getAsJsonObject();
         JsonArray d = json.getAsJsonArray("dims");
         VoxelType type = VoxelType.fromKey(json.get("type").getAsString());
@@ -55,7 +55,7 @@ class RawLayoutGuesserRealDataTest {
     }
 
     /** The volume's voxels, headerless, x fastest, 16-bit ones in {@code order}. */
-    static byte[] headerless(String name, ByteOrder order) throws IOException {
+    public static byte[] headerless(String name, ByteOrder order) throws IOException {
         Path raw = REAL.resolve(name + ".raw");
         byte[] bytes;
         if (Files.exists(raw)) {
