@@ -186,23 +186,28 @@ public final class VolVisApplication {
     }
 
     public CompletableFuture<VolumeLoader.Loaded> openVolume(Path file) {
-        Optional<RawLayout> layout = Optional.empty();
+        Optional<RawLayoutDialog.RawImport> raw = Optional.empty();
         if (VolumeLoader.needsLayout(file)) {
             try {
-                layout = RawLayoutDialog.ask(frame, file);
+                raw = RawLayoutDialog.ask(frame, file);
             } catch (java.io.IOException e) {
                 showError(VolumeLoader.message(e));
                 return CompletableFuture.failedFuture(e);
             }
-            if (layout.isEmpty()) {
+            if (raw.isEmpty()) {
                 return CompletableFuture.failedFuture(new java.util.concurrent.CancellationException());
             }
         }
+        Optional<RawLayout> layout = raw.map(RawLayoutDialog.RawImport::layout);
         status.setText("Loading " + file.getFileName() + "…");
         Scene previous = state.scene();
         Dimension d = renderPanel.renderSize();
-        java.util.function.Function<Volume, Scene> sceneFor =
-                v -> SceneDefaults.forVolume(v, file, previous, d.width, d.height);
+        // a raw file's spacing from the dialog goes into the scene, so a saved scene keeps it
+        Optional<double[]> rawSpacing = raw.map(RawLayoutDialog.RawImport::spacing);
+        java.util.function.Function<Volume, Scene> sceneFor = v -> rawSpacing.isEmpty()
+                ? SceneDefaults.forVolume(v, file, previous, d.width, d.height)
+                : SceneDefaults.forVolume(v.withSpacing(rawSpacing.get()), file, previous, d.width, d.height)
+                        .toBuilder().spacing(rawSpacing.get()).build();
         Optional<RawLayout> chosen = layout;
         return reportFailure(loader.loadVolume(file, layout, sceneFor).thenApply(this::loaded).exceptionallyCompose(e -> {
             Throwable cause = e instanceof java.util.concurrent.CompletionException && e.getCause() != null
