@@ -78,7 +78,7 @@ final class InfoCommand implements Command {
             }
         }
         String listed = ranked.size() + " layouts fit its size, "
-                + (shown.size() < ranked.size() ? "the " + shown.size() + " likeliest" : "all") + " listed on stdout, best first";
+                + (shown.size() < ranked.size() ? "the " + shown.size() + " likeliest" : "all") + " are listed on stdout, best first";
         err.println(Main.oneLine("volvis info: " + RawLayoutOptions.unknownLayoutMessage(file, ranked, listed)));
         return Main.BAD_INPUT;
     }

@@ -63,12 +63,13 @@ final class RawLayoutOptions {
     }
 
     /**
-     * Whether {@code file} is a headerless {@code .raw} that nothing describes: its name gives no layout, no
-     * sidecar is beside it, and no MetaImage or NRRD header beside it names it.
+     * Whether {@code file} is a headerless {@code .raw} that nothing describes: its name names no dims (a name
+     * that names bad ones gets the reader's message), no sidecar is beside it, and no MetaImage or NRRD header
+     * of the same name is beside it.
      */
     static boolean layoutUnknown(Path file) {
         String name = file.getFileName().toString();
-        if (!name.toLowerCase(Locale.ROOT).endsWith(".raw") || !Files.isRegularFile(file) || VolumeIO.rawLayoutKnown(file)) {
+        if (!name.toLowerCase(Locale.ROOT).endsWith(".raw") || !Files.isRegularFile(file) || !VolumeIO.rawLayoutUnknown(file)) {
             return false;
         }
         String stem = name.substring(0, name.length() - 4);
@@ -93,7 +94,7 @@ final class RawLayoutOptions {
 
     /** What a command says about a headerless file it cannot read without a layout; names the best guess. */
     static String unknownLayoutMessage(Path file, List<RankedLayout> ranked, String listed) {
-        String base = file + ": a headerless .raw whose name gives no layout (and no sidecar " + stemOf(file) + ".json)";
+        String base = file + ": no layout in its name and no sidecar " + stemOf(file) + ".json beside it";
         if (ranked.isEmpty()) {
             return base + "; no layout of at least 2x2x2 voxels fits its " + sizeOf(file) + " bytes";
         }

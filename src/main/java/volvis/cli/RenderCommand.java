@@ -130,7 +130,7 @@ final class RenderCommand implements Command {
         if (RawLayoutOptions.layoutUnknown(file)) {
             List<volvis.volume.RankedLayout> ranked = VolumeIO.guessRawLayouts(file);
             throw new IOException(RawLayoutOptions.unknownLayoutMessage(file, ranked, "'volvis info " + file
-                    + "' lists the likeliest of the " + ranked.size() + " layouts that fit its size"));
+                    + "' lists the likeliest of its " + ranked.size() + " layouts"));
         }
         return VolumeIO.read(file);
     }

@@ -165,6 +165,16 @@ public final class VolumeIO {
     }
 
     /**
+     * Whether nothing describes this headerless file, so its layout can only be guessed: its name names no
+     * dims (nor anything {@link #read} would refuse, such as four sizes) and no sidecar {@code NAME.json} is
+     * beside it.
+     */
+    public static boolean rawLayoutUnknown(Path file) {
+        RawNames.Parsed p = RawNames.parse(file.getFileName().toString());
+        return p.dims() == null && p.problem() == null && !RawReader.layoutKnown(file);
+    }
+
+    /**
      * Every layout a headerless file's size allows (plausible header sizes, uint8 and uint16 in both byte
      * orders, dims within {@link RawLayoutCandidates}' aspect bounds), the most plausible first: ranked by how
      * smooth the data is along rows, between rows and between slices under each ({@link RawLayoutGuesser}).
