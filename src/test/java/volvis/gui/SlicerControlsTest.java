@@ -59,6 +59,7 @@ class SlicerControlsTest {
         robot.setAutoDelay(15);
         runOnEdt(() -> {
             app.renderPanel().setShowBoundingBox(false);
+            app.renderPanel().setShowAxes(false); // the view is compared with a headless render
             app.frame().setSize(1100, 1000);
             app.frame().validate();
             app.tabs().setSelectedComponent(app.raycasterPanel());
