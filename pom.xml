@@ -137,6 +137,9 @@
         <mutation.threads>2</mutation.threads>
         <mutation.threshold>0</mutation.threshold>
         <mutation.excludedTests>volvis.fuzz.*</mutation.excludedTests>
+        <!-- JUnit 5 tags left out of mutation runs: @Tag("slow") marks the big end-to-end and real-data tests,
+             which the normal suite runs but which would re-run for every mutant they cover -->
+        <mutation.excludedGroups>slow</mutation.excludedGroups>
       </properties>
       <build>
         <plugins>
@@ -155,6 +158,7 @@
               <targetClasses>${mutation.classes}</targetClasses>
               <targetTests>${mutation.tests}</targetTests>
               <excludedTestClasses>${mutation.excludedTests}</excludedTestClasses>
+              <excludedGroups>${mutation.excludedGroups}</excludedGroups>
               <threads>${mutation.threads}</threads>
               <mutationThreshold>${mutation.threshold}</mutationThreshold>
               <timestampedReports>false</timestampedReports>

@@ -21,6 +21,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Random;
 import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import volvis.volume.Filter;
 import volvis.volume.Sampler;
@@ -306,6 +307,7 @@ class EmptySpaceTest {
     }
 
     @Test
+    @Tag("slow") // real data: left out of the mutation run (see .ci/mutation)
     void skippingLeavesEveryModeUnchangedOnARealCt() throws IOException {
         Assumptions.assumeTrue(Files.isRegularFile(CT), "shared datasets absent");
         Volume ct = VolumeIO.read(CT).withSpacing(new double[] {1.40625, 1.40625, 2.5});

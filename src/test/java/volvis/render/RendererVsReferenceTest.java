@@ -25,6 +25,7 @@ import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.DynamicContainer;
 import org.junit.jupiter.api.DynamicNode;
 import org.junit.jupiter.api.DynamicTest;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.TestFactory;
 import volvis.reference.ReferenceComparison;
@@ -61,6 +62,7 @@ import volvis.volume.Volume;
  * half-pixel shift) moves the mean long before single pixels leave the 1-level band.</li>
  * </ul>
  */
+@Tag("slow") // the whole engine against the reference: the normal suite runs it, the mutation run uses focused tests
 class RendererVsReferenceTest {
     static final double AT_2_FRACTION = 0.002;
     static final double MEAN_LIMIT = 0.1;

@@ -20,6 +20,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Random;
 import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import volvis.volume.Filter;
 import volvis.volume.GradientField;
@@ -71,6 +72,7 @@ class TrilinearCompositeRayTest {
     }
 
     @Test
+    @Tag("slow") // real data: left out of the mutation run (see .ci/mutation)
     void equalsTheGeneralLoopOnRealVolumes() throws IOException {
         Path ct = DATA.resolve("ct_vtk_headsq_64x64x93_uint16.fld");
         Path chest = DATA.resolve("ct_lidc2_chest_256x256x133_uint8.fld");
