@@ -137,7 +137,7 @@ class CameraAxesTest {
     @Test
     void axisViewsGiveExactAxesWithoutNegativeZeros() {
         for (double a = -360; a <= 360; a += 90) {
-            for (double e : new double[] {-90, 0, 90}) {
+            for (double e : new double[] {-180, -90, 0, 90, 180, 270}) {
                 for (double r = -180; r <= 270; r += 90) {
                     Camera c = new Camera(new View(a, e, r, 1, 0, 0), BOX, 4, 4);
                     double[][] expected = sceneAxes(a, e, r);

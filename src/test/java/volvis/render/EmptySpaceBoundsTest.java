@@ -81,6 +81,53 @@ class EmptySpaceBoundsTest {
         assertFalse(EmptySpace.bounds(v, Filter.TRILINEAR).visibleWhereRangeMeets(0, 255).dense(b.index(1, 1, 0)));
     }
 
+    @Test
+    void aBrickWithExactlyHalfItsVoxelsVisibleIsDense() {
+        // brick 1 along x holds the cells x = 8, 9: voxels x = 8 (81 of them at 200, visible) and x = 9 (81 at 10)
+        Volume v = bytes(10, 9, 9, (i, j, k) -> i == 8 ? 200 : 10);
+        TransferFunction above100 = tf(point(0, 1, 1, 1, 0), point(100, 1, 1, 1, 0), point(150, 1, 1, 1, 0.5), point(255, 1, 1, 1, 0.5));
+        EmptySpace space = new FramePreparation(v).frame(scene(Mode.COMPOSITE, 4, 4).transferFunction(above100).build(),
+                exact()).emptySpace;
+        int brick = space.bricks().index(1, 0, 0);
+        assertEquals(162, countVoxels(space.bricks(), brick));
+        assertTrue(space.visible(brick));
+        assertTrue(space.dense(brick), "at least half: dense");
+    }
+
+    private static int countVoxels(BrickMinMax b, int brick) {
+        int n = 0;
+        for (int bin = 0; bin < BrickMinMax.BINS; bin++) {
+            n += b.binCount(brick, bin);
+        }
+        return n;
+    }
+
+    @Test
+    void densityCountsTheVoxelsOfEachValueTheTableShowsAtThatValue() {
+        // brick (1, 0, 0) holds 3 and 10 only, 10 at about 70 %; the table shows 10 and nothing below 9 or from 11 on
+        // (one voxel of 20 elsewhere widens the table's range): each value is a histogram bin of its own
+        Random random = new Random(14);
+        Volume v = bytes(17, 17, 9, (i, j, k) -> i == 0 && j == 16 && k == 0 ? 20 : (random.nextDouble() < 0.7 ? 10 : 3));
+        TransferFunction onlyTen = tf(point(0, 1, 1, 1, 0), point(9, 1, 1, 1, 0), point(10, 1, 1, 1, 0.5), point(11, 1, 1, 1, 0),
+                point(255, 1, 1, 1, 0));
+        EmptySpace space = new FramePreparation(v).frame(scene(Mode.COMPOSITE, 4, 4).transferFunction(onlyTen).build(),
+                exact()).emptySpace;
+        BrickMinMax b = space.bricks();
+        int brick = b.index(1, 0, 0);
+        assertEquals(3, b.min(brick));
+        assertEquals(10, b.max(brick));
+        assertTrue(space.visible(brick));
+        assertTrue(space.dense(brick), "about 70 % of the voxels are at the visible value");
+    }
+
+    @Test
+    void aStillAxisHasAnInfiniteReciprocalWhicheverZeroItIs() {
+        assertEquals(Double.POSITIVE_INFINITY, EmptySpace.reciprocal(0.0), 0);
+        assertEquals(Double.POSITIVE_INFINITY, EmptySpace.reciprocal(-0.0), 0);
+        assertEquals(0.5, EmptySpace.reciprocal(2), 0);
+        assertEquals(-0.25, EmptySpace.reciprocal(-4), 0);
+    }
+
     /** The chessboard distance from brick (x, y, z) to the nearest visible brick, capped, by brute force. */
     private static int bruteForceClearance(boolean[] visible, int nx, int ny, int nz, int x, int y, int z) {
         int best = EmptySpace.MAX_CLEARANCE;

@@ -12,6 +12,7 @@ import static volvis.render.RaycastRendererFixtures.bytes;
 import static volvis.render.RaycastRendererFixtures.exact;
 import static volvis.render.RaycastRendererFixtures.point;
 import static volvis.render.RaycastRendererFixtures.scene;
+import static volvis.render.RaycastRendererFixtures.shorts;
 import static volvis.render.RaycastRendererFixtures.tf;
 
 import java.util.ArrayList;
@@ -101,6 +102,25 @@ class FramePreparationTest {
                 shown += Math.abs(expected[i] - (i % 3 == 0 ? 0.1 : i % 3 == 1 ? 0.2 : 0.3)) > 1e-3 ? 1 : 0;
             }
             assertTrue(shown > 0, "frame " + n + " shows the volume");
+        }
+    }
+
+    @Test
+    void aFilterChangeRebuildsTheValueBounds() {
+        // Catmull-Rom undershoots next to the steps, where only the undershoot is visible: bounds kept from the
+        // trilinear frame (the voxels' own range) would skip those bricks
+        Volume steps = shorts(26, 20, 18, (i, j, k) -> i == 0 && j == 0 && k == 0 ? 0 : (i > 12 && j > 6 && j < 14 ? 3000 : 1000));
+        TransferFunction undershoot = tf(point(0, 0, 0, 0, 0), point(850, 0, 0, 0, 0), point(900, 1, 0.3, 0.1, 0.8),
+                point(990, 1, 0.3, 0.1, 0.8), point(995, 0, 0, 0, 0));
+        RaycastRenderer kept = new RaycastRenderer(steps);
+        Scene.Builder b = scene(Mode.COMPOSITE, 24, 20).transferFunction(undershoot).step(0.5);
+        for (Filter f : new Filter[] {Filter.TRILINEAR, Filter.TRICUBIC, Filter.NEAREST, Filter.TRICUBIC}) {
+            Scene s = b.interpolation(f).build();
+            double[] expected = new RaycastRenderer(steps).renderColors(s, exact());
+            double[] actual = kept.renderColors(s, exact());
+            for (int i = 0; i < expected.length; i++) {
+                assertEquals(expected[i], actual[i], 0, f + " channel " + i);
+            }
         }
     }
 

@@ -107,6 +107,25 @@ class IsosurfaceHitTest {
     }
 
     @Test
+    void aSurfaceRightAfterASkippedBrickIsHitWhereItBegins() {
+        // values below iso up to z = 8 (brick 0 reads voxels z = 0 … 8: invisible), from iso on at z = 9: the ray up z
+        // leaves the skipped run at sample 8, and samples 8 and 9 decide the hit
+        Volume plane = bytes(12, 12, 30, (i, j, k) -> k <= 8 ? 20 + k : 150 + k);
+        for (Filter filter : new Filter[] {Filter.NEAREST, Filter.TRILINEAR}) {
+            Sampler s = Sampler.of(filter, plane);
+            for (boolean refine : new boolean[] {true, false}) {
+                IsosurfaceRay skipping = ray(plane, 100, refine, filter, true);
+                for (double step : new double[] {1, 0.5, 0.7}) {
+                    int count = (int) (29 / step) + 1;
+                    double want = rule(s, 100, refine, 5, 6, 0, 0, 0, step, count);
+                    assertEquals(want, skipping.hit(5, 6, 0, 0, 0, step, count), 0, filter + " step " + step + " refine " + refine);
+                    assertTrue(want * step >= 8 && want * step < 9 + step, "the hit lies just beyond z = 8: " + want * step);
+                }
+            }
+        }
+    }
+
+    @Test
     void shadingAtTheHitFollowsTheSpheresNormalForViewsAlongNoAxis() {
         // f = M − r² (16-bit): Catmull-Rom reproduces it, the iso surface is the sphere of radius R about (24, 24, 24)
         int m = 1728;

@@ -102,9 +102,44 @@ class MipRayRegionsTest {
     }
 
     @Test
+    void aLonePeakDeepInsideIsFoundFromEveryDirection() {
+        // regions of bricks around the faces hold only noise; the peak's region is the only one with a high bound
+        Volume v = bytes(48, 40, 44, (i, j, k) -> i == 27 && j == 21 && k == 25 ? 250 : (i * 7 + j * 3 + k) % 11);
+        Random random = new Random(8);
+        for (Filter filter : new Filter[] {Filter.TRILINEAR, Filter.NEAREST}) {
+            MipRay ray = skippingRay(v, filter);
+            Sampler s = Sampler.of(filter, v);
+            for (int trial = 0; trial < 40; trial++) {
+                double[] d = new double[3];
+                if (trial < 6) {
+                    d[trial / 2] = trial % 2 == 0 ? 0.7 : -0.7; // along each axis, both ways
+                } else {
+                    for (int i = 0; i < 3; i++) {
+                        d[i] = random.nextDouble() - 0.5;
+                    }
+                }
+                // through the peak, from beyond one face to beyond the other
+                int count = 200;
+                double x0 = 27 - d[0] * count / 2;
+                double y0 = 21 - d[1] * count / 2;
+                double z0 = 25 - d[2] * count / 2;
+                double want = bruteForce(s, x0, y0, z0, d[0], d[1], d[2], count);
+                assertEquals(want, ray.maximum(x0, y0, z0, d[0], d[1], d[2], count), 0, filter + " trial " + trial);
+                if (trial < 6) {
+                    assertEquals(250, want, 0, "the axis rays meet the peak's voxel");
+                }
+            }
+        }
+    }
+
+    @Test
     void aRayWithoutSamplesHasNoMaximumAndMipsBoundsAreTheVolumes() {
         Volume v = bytes(10, 10, 10, (i, j, k) -> i + j + k);
-        assertEquals(Double.NEGATIVE_INFINITY, skippingRay(v, Filter.TRILINEAR).maximum(1, 1, 1, 0, 0, 1, 0), 0);
+        MipRay skipping = skippingRay(v, Filter.TRILINEAR);
+        assertEquals(Double.NEGATIVE_INFINITY, skipping.maximum(1, 1, 1, 0, 0, 1, 0), 0);
+        // also after a ray with samples (its regions are still in the scratch arrays)
+        assertEquals(3 + 3 + 9, skipping.maximum(3, 3, 0, 0, 0, 1, 10), 0);
+        assertEquals(Double.NEGATIVE_INFINITY, skipping.maximum(1, 1, 1, 0, 0, 1, 0), 0);
         Scene s = scene(Mode.MIP, 4, 4).build();
         assertEquals(Double.NEGATIVE_INFINITY, new MipRay(new Frame(s, exact(), v, null)).maximum(1, 1, 1, 0, 0, 1, 0), 0);
         EmptySpace bounds = EmptySpace.bounds(v, Filter.TRILINEAR);

@@ -62,6 +62,35 @@ class RayTracerSamplingTest {
         assertThrows(IllegalArgumentException.class, () -> RayTracer.sampleCount(1e10, 1e-3));
     }
 
+    /** The rule in the arithmetic the renderer works in: the k ≥ 0 with fl(k·step) ≤ fl(length + fl(1e-6·step)). */
+    private static long doubleCount(double length, double step) {
+        double limit = length + 1e-6 * step;
+        long k = Math.max(0, (long) (limit / step) - 3);
+        while ((k + 1) * step <= limit) {
+            k++;
+        }
+        return k + 1;
+    }
+
+    @Test
+    void sampleCountsAtTheRoundingEdgesOfTheRule() {
+        // lengths a hair below a whole number of steps: limit / step rounds to the other side of a whole number
+        // (the first estimate is one too high or one too low), or a sample lands exactly on the limit
+        double[][] edges = {{109.63046960309036, 2.068499465501695}, {952.2280559224737, 2.5597528453823295},
+                {430.34861657406196, 1.6615776765854815}, {1400.5298052952717, 3.581917669762633},
+                {131.9913670383102, 0.3557718797684153}, {38.4549783946205, 1.3260337834708373},
+                {9.0999999, 0.1}, {33.8999999, 0.1}, {19.06543265639465, 0.35306357424922635}, {340.9782992166288, 1.3749125023852473}};
+        for (double[] e : edges) {
+            assertEquals(doubleCount(e[0], e[1]), RayTracer.sampleCount(e[0], e[1]), e[0] + " / " + e[1]);
+            assertTrue(Math.abs(doubleCount(e[0], e[1]) - (Math.floor((e[0] + 1e-6 * e[1]) / e[1]) + 1)) == 1
+                    || (doubleCount(e[0], e[1]) - 1) * e[1] == e[0] + 1e-6 * e[1], "an edge case: " + e[0] + " / " + e[1]);
+        }
+        assertEquals(92, RayTracer.sampleCount(9.0999999, 0.1), "k = 91 lands on the limit 9.1 exactly");
+        // the largest count an int holds, and one more
+        assertEquals(Integer.MAX_VALUE, RayTracer.sampleCount(Integer.MAX_VALUE - 1, 1));
+        assertThrows(IllegalArgumentException.class, () -> RayTracer.sampleCount(Integer.MAX_VALUE, 1));
+    }
+
     /** f = i + 2j + 3k on 9 × 7 × 5 voxels: trilinear reproduces it, so every sample's value is known. */
     private static final Volume LINEAR = bytes(9, 7, 5, (i, j, k) -> i + 2 * j + 3 * k);
     private static final double[] SPACING = {0.5, 2, 1.25};

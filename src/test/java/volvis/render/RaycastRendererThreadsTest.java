@@ -106,7 +106,10 @@ class RaycastRendererThreadsTest {
                 pause();
                 return false;
             };
-            assertThrows(CancellationException.class, () -> r.render(SCENE, exact().withThreads(threads), once));
+            RenderProgress progress = new RenderProgress();
+            assertThrows(CancellationException.class, () -> r.render(SCENE, exact().withThreads(threads), once, progress));
+            // the workers took no tile after the cancellation (without the stop they would have taken all 24)
+            assertTrue(progress.fraction() < 0.5, threads + " threads: " + progress.fraction() + " of the tiles taken");
             // a worker between its stop test and its check may check once more; 60 rows were left to do
             assertTrue(after.get() <= 2 * (threads - 1), threads + " threads: " + after.get() + " rows checked after the cancellation");
         }
@@ -162,6 +165,14 @@ class RaycastRendererThreadsTest {
         } finally {
             Thread.interrupted();
         }
+        // the helpers were told to stop: at most the row each was on, not the rest of their tiles (3 ms a row)
+        int atThrow = helperRows.get();
+        try {
+            Thread.sleep(150);
+        } catch (InterruptedException e) {
+            throw new AssertionError(e);
+        }
+        assertTrue(helperRows.get() - atThrow <= 2, (helperRows.get() - atThrow) + " helper rows after the cancellation");
         // without an interrupt the same frame renders
         assertEquals(256 * 96, r.render(SCENE, exact().withThreads(3), slowHelpers).length);
     }

@@ -205,7 +205,9 @@ class TransferTableBoundTest {
         TransferFunction one = tf(point(0, 0, 0, 0, 0.5), point(100.3, 1, 0.4, 0, 0.5), point(255, 1, 1, 1, 0.5));
         TransferFunction two = tf(point(3, 0, 0.2, 0, 0.1), point(50.3, 0.8, 0.2, 0.1, 0.1), point(50.45, 0.75, 0.22, 0.12, 0.11),
                 point(181.7, 0.3, 0.1, 0.9, 0.6), point(250, 0.3, 0.1, 0.9, 0.6));
-        for (TransferFunction f : new TransferFunction[] {one, two}) {
+        // a kink in green alone, where green reaches the other (constant) channels' value 1
+        TransferFunction green = tf(point(0, 1, 0, 1, 1), point(100.3, 1, 1, 1, 1), point(255, 1, 1, 1, 1));
+        for (TransferFunction f : new TransferFunction[] {one, two, green}) {
             for (double[] range : new double[][] {{0, 255}, {2.5, 251}}) {
                 double want = coarsestSpacing(f, range[0], range[1]);
                 TransferTable t = TransferTable.build(f, range[0], range[1], 1);

@@ -78,7 +78,7 @@ class TransferTableNodesTest {
     @Test
     void wholeNumberRangesAnswerAsTheTableDoesWhateverTheVoxelRangeAskedBefore() {
         Random random = new Random(9);
-        int[][] voxelRanges = {{0, 255}, {0, 255}, {5, 200}, {0, 100}, {0, 255}, {30, 31}};
+        int[][] voxelRanges = {{0, 255}, {0, 255}, {5, 200}, {5, 200}, {0, 100}, {0, 255}, {30, 31}, {30, 31}};
         TransferTable.VoxelRanges previous = null;
         for (int[] r : voxelRanges) {
             TransferTable.VoxelRanges ranges = TABLE.voxelRanges(r[0], r[1]);
@@ -101,6 +101,29 @@ class TransferTableNodesTest {
                         "cell " + java.util.Arrays.toString(c));
             }
             previous = ranges;
+        }
+    }
+
+    @Test
+    void aTableWhoseFirstNodeIsNotZeroAnswersByItsOwnNodes() {
+        // over 37.5 .. 300: node 0 at floor(37.5) = 37, spacing 4 (2^floor(log2(263 / 64)))
+        TransferTable t = TransferTable.build(TENTS, 37.5, 300, 1);
+        assertEquals(37, t.origin(), 0);
+        double spacing = 1 / t.invDelta();
+        double[] rgba = new double[4];
+        Random random = new Random(2);
+        for (int n = 0; n < 1000; n++) {
+            double from = 30 + random.nextDouble() * 280;
+            double to = from + random.nextDouble() * 40;
+            int i0 = (int) Math.max(0, Math.min(t.intervals(), Math.floor((from - 37) / spacing)));
+            int i1 = (int) Math.min(Math.max(0, Math.min(t.intervals(), Math.floor((to - 37) / spacing))) + 1, t.intervals());
+            int visible = 0;
+            for (int i = i0; i <= i1; i++) {
+                t.lookup(37 + i * spacing, rgba);
+                visible += rgba[3] != 0 ? 1 : 0;
+            }
+            assertEquals(visible == 0, t.transparent(from, to), from + " .. " + to);
+            assertEquals(visible / (double) (i1 - i0 + 1), t.opaqueFraction(from, to), 1e-15, from + " .. " + to);
         }
     }
 

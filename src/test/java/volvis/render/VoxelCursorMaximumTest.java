@@ -25,6 +25,35 @@ class VoxelCursorMaximumTest {
     }
 
     @Test
+    void aRunWithOneEndOutsideClampsItsSamplesAlongEachAxis() {
+        // f = 10 + 5·((i − 4)² + (j − 4)² + (k − 4)²): the faces are maxima along each axis, so a sample beyond a face
+        // left unclamped would extrapolate above the face's value
+        Volume v = bytes(9, 9, 9, (i, j, k) -> 10 + 5 * ((i - 4) * (i - 4) + (j - 4) * (j - 4) + (k - 4) * (k - 4)));
+        Sampler truth = Sampler.of(Filter.TRILINEAR, v);
+        VoxelSampler frameSampler = new VoxelSampler(Filter.TRILINEAR, v);
+        VoxelCursor[] cursors = {frameSampler.cursor(), frameSampler.cursor().boundedBy(v.cellRanges())};
+        // {start along the axis, step, from, to}: entering at the near face (the first sample 0.1 outside), leaving
+        // by a far face in one long step, leaving by the far face half-way along
+        double[][] runs = {{-0.5, 0.4, 1, 10}, {5, 4, 0, 2}, {5, 0.5, 0, 9}, {8.5, -0.4, 1, 10}, {3, -4, 0, 2}, {3, -0.5, 0, 9}};
+        for (int axis = 0; axis < 3; axis++) {
+            for (double[] r : runs) {
+                double[] o = {4, 4, 4};
+                double[] d = {0, 0, 0};
+                o[axis] = r[0];
+                d[axis] = r[1];
+                int from = (int) r[2];
+                int to = (int) r[3];
+                double want = bruteForce(truth, o[0], o[1], o[2], d[0], d[1], d[2], from, to, Double.NEGATIVE_INFINITY);
+                assertEquals(90, want, 0, "the clamped samples reach the face's value");
+                for (VoxelCursor c : cursors) {
+                    assertEquals(want, c.maximum(o[0], o[1], o[2], d[0], d[1], d[2], from, to, Double.NEGATIVE_INFINITY), 0,
+                            "axis " + axis + " run " + java.util.Arrays.toString(r));
+                }
+            }
+        }
+    }
+
+    @Test
     void runsCrossingTheVolumesFacesGiveTheClampedSamplesMaximum() {
         Random random = new Random(10);
         Volume narrow = bytes(14, 11, 9, (i, j, k) -> random.nextInt(10) == 0 ? random.nextInt(256) : random.nextInt(40));
