@@ -35,6 +35,14 @@ public final class SceneIO {
      */
     public static final int MAX_FILE_BYTES = 8 << 20;
 
+    /** Which keys a written scene holds. */
+    public enum Keys {
+        /** Only the keys the scene's mode reads (SCENE.md's table): what the command line writes. */
+        MODE,
+        /** Those and every other mode's settings the scene holds (read and ignored), so switching mode after opening it keeps them. */
+        EVERY_MODE
+    }
+
     private SceneIO() {
     }
 
@@ -57,7 +65,12 @@ public final class SceneIO {
 
     /** Writes only the keys the scene's mode reads; the volume path relative to the file where SCENE.md says so. */
     public static void write(Scene scene, Path file) throws IOException {
-        Files.writeString(file, toJson(scene, file), StandardCharsets.UTF_8);
+        write(scene, file, Keys.MODE);
+    }
+
+    /** Writes the keys {@code keys} asks for; the volume path relative to the file where SCENE.md says so. */
+    public static void write(Scene scene, Path file, Keys keys) throws IOException {
+        Files.writeString(file, toJson(scene, file, keys), StandardCharsets.UTF_8);
     }
 
     /**
@@ -65,6 +78,11 @@ public final class SceneIO {
      * path is relative; null writes it absolute).
      */
     public static String toJson(Scene scene, Path sceneFile) {
-        return SceneWriter.toJson(scene, sceneFile);
+        return toJson(scene, sceneFile, Keys.MODE);
+    }
+
+    /** The JSON text {@link #write(Scene, Path, Keys)} would put in {@code sceneFile}. */
+    public static String toJson(Scene scene, Path sceneFile, Keys keys) {
+        return SceneWriter.toJson(scene, sceneFile, keys);
     }
 }

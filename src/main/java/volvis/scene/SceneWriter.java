@@ -6,15 +6,15 @@ import java.util.LinkedHashMap;
 import java.util.Map;
 
 /**
- * Writes a scene as SCENE.md JSON holding only the keys its mode reads, in the table's order, with
- * numbers that read back exactly.
+ * Writes a scene as SCENE.md JSON, in the table's order, with numbers that read back exactly: the keys its
+ * mode reads, and with {@link SceneIO.Keys#EVERY_MODE} also every other mode's settings the scene holds.
  */
 final class SceneWriter {
     private SceneWriter() {
     }
 
     /** {@code sceneFile} decides whether the volume path is written relative; null: always absolute. */
-    static String toJson(Scene s, Path sceneFile) {
+    static String toJson(Scene s, Path sceneFile, SceneIO.Keys keys) {
         if (s.volume() == null) {
             throw new IllegalArgumentException("a scene without a volume cannot be written");
         }
@@ -27,30 +27,31 @@ final class SceneWriter {
         top.put("view", view(s.view()));
         top.put("background", JsonText.color(s.background()));
         Mode mode = s.mode();
+        boolean every = keys == SceneIO.Keys.EVERY_MODE;
         top.put("mode", JsonText.string(mode.key()));
         top.put("interpolation", JsonText.string(s.interpolation().key()));
-        if (mode.readsStep() && s.step() != null) {
+        if ((every || mode.readsStep()) && s.step() != null) {
             top.put("step", JsonText.number(s.step()));
         }
-        if (mode.readsTransferFunction(s.mapping()) && s.transferFunction() != null) {
+        if ((every || mode.readsTransferFunction(s.mapping())) && s.transferFunction() != null) {
             top.put("transferFunction", TransferFunctionIO.pointsJson(s.transferFunction(), "  "));
         }
-        if (mode.readsMapping()) {
+        if (every || mode.readsMapping()) {
             top.put("mapping", JsonText.string(s.mapping().key()));
         }
-        if (mode == Mode.LMIP) {
+        if (every || mode == Mode.LMIP) {
             top.put("lmip", JsonText.inlineObject(Map.of("threshold", JsonText.number(s.lmipThreshold()))));
         }
-        if (mode == Mode.ISOSURFACE) {
+        if (every || mode == Mode.ISOSURFACE) {
             top.put("iso", iso(s.iso()));
         }
-        if (mode == Mode.LEVOY) {
+        if ((every && s.levoy() != null) || mode == Mode.LEVOY) {
             top.put("levoy", levoy(s.levoy()));
         }
-        if (mode == Mode.KNISS) {
+        if ((every && s.kniss() != null) || mode == Mode.KNISS) {
             top.put("kniss", kniss(s.kniss()));
         }
-        if (mode.readsShading()) {
+        if (every || mode.readsShading()) {
             top.put("shading", shading(s.shading()));
         }
         return JsonText.blockObject(top, "") + "\n";

@@ -1,0 +1,63 @@
+package volvis.gui;
+
+import java.awt.GraphicsConfiguration;
+import java.awt.GraphicsEnvironment;
+import java.awt.Insets;
+import java.awt.Rectangle;
+import java.awt.Toolkit;
+import java.awt.Window;
+import java.awt.event.ComponentAdapter;
+import java.awt.event.ComponentEvent;
+import javax.swing.JSplitPane;
+
+/**
+ * Keeps the window usable at any size: the render view (the split's left side) never gets less than half
+ * the split's width, the controls scroll instead; and a window never opens larger than the usable part of
+ * its screen (at 2× HiDPI scale a packed window would).
+ */
+public final class WindowFit {
+    /** The share of the split's width the render view keeps when the window shrinks. */
+    public static final double VIEW_SHARE = 0.5;
+
+    private WindowFit() {
+    }
+
+    /** After every resize of {@code split}, moves its divider right where the view would be under half. */
+    public static void keepViewAtLeastHalf(JSplitPane split) {
+        split.addComponentListener(new ComponentAdapter() {
+            @Override
+            public void componentResized(ComponentEvent e) {
+                int least = (int) Math.ceil(split.getWidth() * VIEW_SHARE);
+                if (split.getDividerLocation() < least) {
+                    split.setDividerLocation(least);
+                }
+            }
+        });
+    }
+
+    /** The screen area a window may use (without task bars), in the same user-space units as window bounds. */
+    public static Rectangle usableBounds(Window w) {
+        GraphicsConfiguration gc = w.getGraphicsConfiguration() != null ? w.getGraphicsConfiguration()
+                : GraphicsEnvironment.getLocalGraphicsEnvironment().getDefaultScreenDevice().getDefaultConfiguration();
+        Rectangle screen = gc.getBounds();
+        Insets in = Toolkit.getDefaultToolkit().getScreenInsets(gc);
+        return new Rectangle(screen.x + in.left, screen.y + in.top, screen.width - in.left - in.right,
+                screen.height - in.top - in.bottom);
+    }
+
+    /** Shrinks {@code w} to the usable screen where it is larger, and moves it back onto the screen. */
+    public static void fitToScreen(Window w) {
+        Rectangle usable = usableBounds(w);
+        Rectangle b = w.getBounds();
+        int width = Math.min(b.width, usable.width);
+        int height = Math.min(b.height, usable.height);
+        if (width != b.width || height != b.height) {
+            w.setSize(width, height);
+        }
+        int x = Math.max(usable.x, Math.min(b.x, usable.x + usable.width - width));
+        int y = Math.max(usable.y, Math.min(b.y, usable.y + usable.height - height));
+        if (x != b.x || y != b.y) {
+            w.setLocation(x, y);
+        }
+    }
+}
