@@ -12,7 +12,7 @@ import javax.swing.KeyStroke;
 import javax.swing.event.MenuEvent;
 import javax.swing.event.MenuListener;
 
-/** The menu bar: File, Edit and View, with their shortcuts. */
+/** The menu bar: File, Edit, View and Help, with their shortcuts. */
 final class AppMenus {
     private final VolVisApplication app;
     private final JMenu recentMenu = new JMenu("Recent files");
@@ -32,7 +32,7 @@ final class AppMenus {
         file.add(item("Export image…", 'E', m, app::chooseExport));
         file.add(recentMenu);
         file.addSeparator();
-        file.add(item("Quit", 'Q', m, app::quit));
+        file.add(item("Quit", 'Q', m, app::requestQuit));
         JMenu edit = new JMenu("Edit");
         undoItem = item("Undo transfer-function edit", 'Z', m, app::undo);
         redoItem = item("Redo transfer-function edit", 'Y', m, app::redo);
@@ -71,6 +71,21 @@ final class AppMenus {
         bar.add(file);
         bar.add(edit);
         bar.add(view);
+        bar.add(HelpMenu.build(app.frame(), bar));
+        recentMenu.addMenuListener(new MenuListener() {
+            @Override
+            public void menuSelected(MenuEvent e) {
+                refreshRecent(); // a file deleted since the last look shows as missing
+            }
+
+            @Override
+            public void menuDeselected(MenuEvent e) {
+            }
+
+            @Override
+            public void menuCanceled(MenuEvent e) {
+            }
+        });
         refreshRecent();
         return bar;
     }
@@ -78,9 +93,11 @@ final class AppMenus {
     void refreshRecent() {
         recentMenu.removeAll();
         for (Path p : app.recent().list()) {
-            JMenuItem it = new JMenuItem(p.getFileName().toString());
-            it.setToolTipText(p.toString());
-            it.addActionListener(e -> app.open(p));
+            boolean present = java.nio.file.Files.isRegularFile(p);
+            JMenuItem it = new JMenuItem(p.getFileName() + (present ? "" : " (missing)"));
+            it.setToolTipText(present ? p.toString() : p + ": the file no longer exists");
+            it.setEnabled(present);
+            it.addActionListener(e -> app.openRecent(p));
             recentMenu.add(it);
         }
         recentMenu.setEnabled(recentMenu.getItemCount() > 0);
@@ -92,6 +109,7 @@ final class AppMenus {
 
             @Override
             public void actionPerformed(ActionEvent e) {
+                NumberFields.commitFocused(); // a number typed just before Ctrl+S or Ctrl+E counts
                 action.run();
             }
         });

@@ -7,12 +7,17 @@ import java.text.DecimalFormatSymbols;
 import java.util.Locale;
 import javax.swing.JFormattedTextField;
 import javax.swing.JSpinner;
-import javax.swing.text.DefaultFormatter;
+import java.awt.AWTEvent;
+import java.awt.KeyboardFocusManager;
+import java.awt.Toolkit;
+import java.awt.event.MouseEvent;
 
 /**
- * Number fields that keep what the user typed: every spinner commits each valid keystroke (so a value
- * typed without Enter or Tab reaches the model before focus moves or a button is pressed) and shows its
- * number plainly, the same on every system: "1351.196", never "1,351.196" or "1351,196".
+ * Number fields that keep what the user typed: a number typed without Enter or Tab is committed when the
+ * field loses the focus, when the mouse is pressed anywhere else (a button, the view, a menu, a dialog's
+ * OK) and before a menu command runs; every spinner shows its number plainly, the same on every system:
+ * "1351.196", never "1,351.196" or "1351,196". Committing as each key is typed would not do: a field whose
+ * model clamps (a control point kept between its neighbours) would rewrite the text under the user's keys.
  */
 public final class NumberFields {
     private NumberFields() {
@@ -45,13 +50,45 @@ public final class NumberFields {
             spinner.setToolTipText(tooltip);
         }
         if (spinner.getEditor() instanceof JSpinner.DefaultEditor editor) {
-            JFormattedTextField field = editor.getTextField();
-            field.setFocusLostBehavior(JFormattedTextField.COMMIT_OR_REVERT);
-            if (field.getFormatter() instanceof DefaultFormatter formatter) {
-                formatter.setCommitsOnValidEdit(true);
+            editor.getTextField().setFocusLostBehavior(JFormattedTextField.COMMIT_OR_REVERT);
+        }
+        installCommitOnPress();
+        return spinner;
+    }
+
+    private static boolean commitOnPressInstalled;
+
+    /**
+     * Once per application: a mouse press outside the field being edited commits it first (a click on the GL
+     * view or a button that does not take the focus would otherwise leave the typed number uncommitted).
+     */
+    static synchronized void installCommitOnPress() {
+        if (commitOnPressInstalled) {
+            return;
+        }
+        commitOnPressInstalled = true;
+        Toolkit.getDefaultToolkit().addAWTEventListener(e -> {
+            if (e.getID() == MouseEvent.MOUSE_PRESSED && e.getSource() != focusedField()) {
+                commitFocused();
+            }
+        }, AWTEvent.MOUSE_EVENT_MASK);
+    }
+
+    private static JFormattedTextField focusedField() {
+        Component owner = KeyboardFocusManager.getCurrentKeyboardFocusManager().getFocusOwner();
+        return owner instanceof JFormattedTextField f ? f : null;
+    }
+
+    /** Commits the number being typed in the focused field, if it is a valid one (before a menu command runs). */
+    public static void commitFocused() {
+        JFormattedTextField f = focusedField();
+        if (f != null && f.isEditValid()) {
+            try {
+                f.commitEdit();
+            } catch (java.text.ParseException e) {
+                // isEditValid said it parses; a formatter that changes its mind keeps the last value
             }
         }
-        return spinner;
     }
 
     /** Commits what is typed in every spinner inside {@code root} (before a dialog's values are read). */

@@ -44,6 +44,7 @@ public final class RaycasterPanel extends JPanel implements ViewerState.Listener
     private final JSpinner step = spinner(1, 0.01, 100, 0.1);
     private final JSpinner isoValue = spinner(0, 0, 65535, 1);
     private final ColorButton isoColor;
+    private final ColorButton background;
     private final JCheckBox bisection = new JCheckBox("bisection refinement", true);
     private final JSpinner lmipThreshold = spinner(0.95, 0, 1, 0.01);
     private final JRadioButton gray = new JRadioButton("gray");
@@ -62,6 +63,7 @@ public final class RaycasterPanel extends JPanel implements ViewerState.Listener
         this.interactive = interactive;
         this.isoColor = new ColorButton("Iso-surface colour", c -> edit(b -> b.iso(
                 new IsoSettings(state.scene().iso().value(), c, state.scene().iso().refine()))));
+        this.background = new ColorButton("Background colour", c -> edit(b -> b.background(c)));
         setBorder(BorderFactory.createEmptyBorder(6, 6, 6, 6));
         int row = 0;
         section(row++, "Mode", modeButtons());
@@ -76,6 +78,7 @@ public final class RaycasterPanel extends JPanel implements ViewerState.Listener
         mg.add(mappedTf);
         section(row++, "Slicer / MIP / LMIP", grid(new JLabel("mapping"), gray, new JLabel(""), mappedTf,
                 new JLabel("LMIP threshold"), lmipThreshold));
+        section(row++, "Display", grid(new JLabel("background"), background));
         section(row++, "Interaction", grid(new JLabel(""), interactiveOn, new JLabel("step ×"), stepMultiplier,
                 new JLabel("block k×k"), blockSize, new JLabel(""), adaptive, new JLabel("target ms"), targetMillis,
                 new JLabel("last frame"), timing));
@@ -180,6 +183,7 @@ public final class RaycasterPanel extends JPanel implements ViewerState.Listener
             ((SpinnerNumberModel) isoValue.getModel()).setMaximum((double) Math.max(v.max(), 1));
             isoValue.setValue(s.effectiveIsoValue(v));
             isoColor.setColor(s.iso().color());
+            background.setColor(s.background());
             bisection.setSelected(s.iso().refine());
             lmipThreshold.setValue(s.lmipThreshold());
             gray.setSelected(s.mapping() == Mapping.GRAY);

@@ -34,6 +34,18 @@ public final class RecentFiles {
         Path abs = file.toAbsolutePath().normalize();
         files.remove(abs);
         files.add(0, abs);
+        store(files);
+    }
+
+    /** Takes a file off the list (one that has gone). */
+    public void remove(Path file) {
+        List<Path> files = list();
+        if (files.remove(file.toAbsolutePath().normalize())) {
+            store(files);
+        }
+    }
+
+    private void store(List<Path> files) {
         for (int i = 0; i < LIMIT; i++) {
             if (i < files.size()) {
                 prefs.put("file" + i, files.get(i).toString());

@@ -22,6 +22,8 @@ public final class TransferFunction2DEditor extends JComponent {
     private static final long serialVersionUID = 1L;
     private static final int PAD = 8;
     private static final int HIT = 6;
+    /** Room below the plot for the value axis' labels. */
+    private static final int AXIS = 14;
 
     private enum Handle { NONE, APEX, CORNER, GMIN, GMAX }
 
@@ -29,6 +31,8 @@ public final class TransferFunction2DEditor extends JComponent {
     private GradientHistogram histogram;
     private BufferedImage picture;
     private Handle dragging = Handle.NONE;
+    /** The mouse position, or null when the mouse is elsewhere. */
+    private java.awt.Point hover;
 
     public TransferFunction2DEditor(ViewerState state) {
         this.state = state;
@@ -43,7 +47,20 @@ public final class TransferFunction2DEditor extends JComponent {
             }
 
             @Override
+            public void mouseMoved(MouseEvent e) {
+                hover = e.getPoint();
+                repaint();
+            }
+
+            @Override
+            public void mouseExited(MouseEvent e) {
+                hover = null;
+                repaint();
+            }
+
+            @Override
             public void mouseDragged(MouseEvent e) {
+                hover = e.getPoint();
                 if (dragging != Handle.NONE) {
                     drag(dragging, e.getX(), e.getY());
                 }
@@ -72,9 +89,10 @@ public final class TransferFunction2DEditor extends JComponent {
         return histogram;
     }
 
-    /** Sets the Kniss settings as a drag would (interactive while dragging). */
+    /** Sets the Kniss settings as a drag would (interactive while dragging) and shows them: the mode becomes kniss. */
     public void setKniss(KnissSettings k, boolean interactive) {
-        state.update(state.scene().toBuilder().kniss(k).build(), interactive);
+        // editing the triangle means the user wants to see it
+        state.update(state.scene().toBuilder().kniss(k).mode(volvis.scene.Mode.KNISS).build(), interactive);
         repaint();
     }
 
@@ -125,7 +143,7 @@ public final class TransferFunction2DEditor extends JComponent {
     }
 
     private int plotHeight() {
-        return Math.max(1, getHeight() - 2 * PAD);
+        return Math.max(1, getHeight() - 2 * PAD - AXIS);
     }
 
     private double xOf(double value) {
@@ -144,6 +162,50 @@ public final class TransferFunction2DEditor extends JComponent {
     private double gradientAt(int y) {
         double t = Math.max(0, Math.min(1, 1 - (y - PAD) / (double) plotHeight()));
         return t * histogram.maxGradient();
+    }
+
+    /** The value and gradient magnitude under the mouse; empty when it is not over the plot. */
+    public String readout() {
+        if (hover == null || histogram == null || hover.x < PAD || hover.x > PAD + plotWidth() || hover.y < PAD
+                || hover.y > PAD + plotHeight()) {
+            return "";
+        }
+        return "value " + AxisTicks.plain(valueAt(hover.x), 2) + "  |gradient| " + AxisTicks.plain(gradientAt(hover.y), 2);
+    }
+
+    private void paintAxes(Graphics2D g) {
+        g.setFont(g.getFont().deriveFont(10f));
+        java.awt.FontMetrics fm = g.getFontMetrics();
+        g.setColor(Color.LIGHT_GRAY);
+        int below = PAD + plotHeight();
+        int lastRight = Integer.MIN_VALUE;
+        for (double t : AxisTicks.ticks(histogram.valueMin(), histogram.valueMax(), Math.max(2, plotWidth() / 70))) {
+            int x = (int) Math.round(xOf(t));
+            g.drawLine(x, below, x, below + 3);
+            String label = AxisTicks.plain(t, 3);
+            int left = Math.max(0, Math.min(getWidth() - fm.stringWidth(label), x - fm.stringWidth(label) / 2));
+            if (left > lastRight + 4) {
+                g.drawString(label, left, below + 3 + fm.getAscent());
+                lastRight = left + fm.stringWidth(label);
+            }
+        }
+        for (double t : AxisTicks.ticks(0, histogram.maxGradient(), Math.max(2, plotHeight() / 50))) {
+            int y = (int) Math.round(yOf(t));
+            g.drawLine(PAD - 4, y, PAD + 3, y);
+            g.drawString(AxisTicks.plain(t, 3), PAD + 5, Math.max(fm.getAscent(), y + fm.getAscent() / 2));
+        }
+    }
+
+    private void paintReadout(Graphics2D g) {
+        String text = readout();
+        if (!text.isEmpty()) {
+            java.awt.FontMetrics fm = g.getFontMetrics();
+            int x = Math.max(PAD, getWidth() - PAD - fm.stringWidth(text) - 4);
+            g.setColor(new Color(0, 0, 0, 170));
+            g.fillRect(x - 3, PAD, fm.stringWidth(text) + 6, fm.getHeight() + 2);
+            g.setColor(Color.YELLOW);
+            g.drawString(text, x, PAD + fm.getAscent() + 1);
+        }
     }
 
     private static BufferedImage toImage(GradientHistogram h) {
@@ -193,6 +255,8 @@ public final class TransferFunction2DEditor extends JComponent {
             g.drawLine(PAD, yMax, PAD + plotWidth(), yMax);
             g.fillOval((int) xOf(k.value()) - 4, (int) yOf(0) - 4, 8, 8);
         }
+        paintAxes(g);
+        paintReadout(g);
         g.dispose();
     }
 }

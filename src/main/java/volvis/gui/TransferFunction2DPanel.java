@@ -106,7 +106,7 @@ public final class TransferFunction2DPanel extends JPanel implements ViewerState
         LevoySettings l = state.scene().levoy();
         state.beginTfEdit();
         state.update(state.scene().toBuilder().levoy(new LevoySettings(num(lValue), num(lRadius), num(lOpacity),
-                colour != null ? colour : l.color())).build(), false);
+                colour != null ? colour : l.color())).mode(volvis.scene.Mode.LEVOY).build(), false);
     }
 
     @Override

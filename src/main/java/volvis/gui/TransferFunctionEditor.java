@@ -31,12 +31,16 @@ public final class TransferFunctionEditor extends JComponent {
     private static final int STRIP = 18;
     private static final int PAD = 8;
     private static final int HIT = 6;
+    /** Room below the colour strip for the value axis' labels. */
+    private static final int AXIS = 14;
 
     private final ViewerState state;
     private boolean logScale = true;
     private int selected = -1;
     private int dragging = -1;
     private IntConsumer onSelect = i -> { };
+    /** The mouse position over the plot, or null when the mouse is elsewhere. */
+    private java.awt.Point hover;
 
     public TransferFunctionEditor(ViewerState state) {
         this.state = state;
@@ -50,7 +54,20 @@ public final class TransferFunctionEditor extends JComponent {
             }
 
             @Override
+            public void mouseMoved(MouseEvent e) {
+                hover = e.getPoint();
+                repaint();
+            }
+
+            @Override
+            public void mouseExited(MouseEvent e) {
+                hover = null;
+                repaint();
+            }
+
+            @Override
             public void mouseDragged(MouseEvent e) {
+                hover = e.getPoint();
                 if (dragging >= 0) {
                     movePoint(dragging, valueAt(e.getX()), opacityAt(e.getY()), true);
                 }
@@ -209,7 +226,7 @@ public final class TransferFunctionEditor extends JComponent {
     }
 
     private int plotHeight() {
-        return Math.max(1, getHeight() - 2 * PAD - STRIP - 4);
+        return Math.max(1, getHeight() - 2 * PAD - STRIP - 4 - AXIS);
     }
 
     private double xOf(double value) {
@@ -263,7 +280,57 @@ public final class TransferFunctionEditor extends JComponent {
             g.setColor(ColorButton.toAwt(new Color3(c[0], c[1], c[2])));
             g.drawLine(x + PAD, stripY, x + PAD, stripY + STRIP);
         }
+        paintAxes(g, stripY + STRIP);
+        paintReadout(g);
         g.dispose();
+    }
+
+    /** The value under the mouse and the opacity the function gives there; empty when the mouse is not over the plot. */
+    public String readout() {
+        if (hover == null || !state.hasVolume() || hover.x < PAD || hover.x > PAD + plotWidth()) {
+            return "";
+        }
+        double v = valueAt(hover.x);
+        double[] c = new double[4];
+        transferFunction().evaluate(v, c);
+        String at = hover.y <= PAD + plotHeight() ? "  (pointer opacity " + AxisTicks.plain(opacityAt(hover.y), 3) + ")"
+                : "";
+        return "value " + AxisTicks.plain(v, 2) + "  opacity " + AxisTicks.plain(c[3], 3) + at;
+    }
+
+    private void paintAxes(Graphics2D g, int below) {
+        g.setFont(g.getFont().deriveFont(10f));
+        java.awt.FontMetrics fm = g.getFontMetrics();
+        g.setColor(Color.LIGHT_GRAY);
+        int lastRight = Integer.MIN_VALUE;
+        for (double t : AxisTicks.ticks(valueMin(), valueMax(), Math.max(2, plotWidth() / 70))) {
+            int x = (int) Math.round(xOf(t));
+            g.drawLine(x, below, x, below + 3);
+            String label = AxisTicks.plain(t, 3);
+            int left = Math.max(0, Math.min(getWidth() - fm.stringWidth(label), x - fm.stringWidth(label) / 2));
+            if (left > lastRight + 4) {
+                g.drawString(label, left, below + 3 + fm.getAscent());
+                lastRight = left + fm.stringWidth(label);
+            }
+        }
+        for (double o : new double[] {0, 0.5, 1}) {
+            int y = (int) Math.round(yOf(o));
+            g.drawLine(PAD - 4, y, PAD, y);
+            g.drawString(AxisTicks.plain(o, 1), PAD + 2, Math.max(fm.getAscent(), Math.min(PAD + plotHeight(),
+                    y + fm.getAscent() / 2)));
+        }
+    }
+
+    private void paintReadout(Graphics2D g) {
+        String text = readout();
+        if (!text.isEmpty()) {
+            java.awt.FontMetrics fm = g.getFontMetrics();
+            int x = Math.max(PAD, getWidth() - PAD - fm.stringWidth(text) - 4);
+            g.setColor(new Color(0, 0, 0, 170));
+            g.fillRect(x - 3, PAD, fm.stringWidth(text) + 6, fm.getHeight() + 2);
+            g.setColor(Color.YELLOW);
+            g.drawString(text, x, PAD + fm.getAscent() + 1);
+        }
     }
 
     private void paintHistogram(Graphics2D g) {

@@ -29,6 +29,7 @@ public final class TransferFunctionPanel extends JPanel implements ViewerState.L
     private final JSpinner opacity = new JSpinner(new SpinnerNumberModel(0.0, 0.0, 1.0, 0.01));
     private final ColorButton color;
     private final JLabel which = new JLabel("no point selected");
+    private final JComboBox<TransferFunctionPresets> presets = new JComboBox<>(TransferFunctionPresets.values());
     private final Consumer<String> onError;
     private boolean updating;
 
@@ -55,6 +56,11 @@ public final class TransferFunctionPanel extends JPanel implements ViewerState.L
         return editor;
     }
 
+    /** The preset chooser (for tests). */
+    JComboBox<?> presets() {
+        return presets;
+    }
+
     private JPanel controls() {
         JPanel fields = new JPanel(new GridLayout(0, 2, 4, 2));
         fields.setBorder(BorderFactory.createTitledBorder("Selected point"));
@@ -68,10 +74,9 @@ public final class TransferFunctionPanel extends JPanel implements ViewerState.L
         fields.add(color);
         JCheckBox log = new JCheckBox("log histogram", true);
         log.addActionListener(e -> editor.setLogScale(log.isSelected()));
-        JComboBox<TransferFunctionPresets> presets = new JComboBox<>(TransferFunctionPresets.values());
-        JButton applyPreset = new JButton("Apply");
-        applyPreset.addActionListener(e -> {
-            if (state.hasVolume()) {
+        // a preset applies as soon as it is picked (picking the same one again re-applies it)
+        presets.addActionListener(e -> {
+            if (state.hasVolume() && presets.getSelectedItem() != null) {
                 editor.replace(((TransferFunctionPresets) presets.getSelectedItem()).forRange(editor.valueMin(),
                         editor.valueMax()));
             }
@@ -84,14 +89,15 @@ public final class TransferFunctionPanel extends JPanel implements ViewerState.L
         row1.add(log);
         row1.add(new JLabel("Preset"));
         row1.add(presets);
-        row1.add(applyPreset);
         JPanel row2 = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 2));
-        row2.add(new JLabel("Click adds, drag moves, right-click/Delete removes."));
         row2.add(save);
         row2.add(load);
+        JPanel hint = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 2));
+        hint.add(new JLabel("Click adds, drag moves, right-click/Delete removes."));
         JPanel all = new JPanel(new GridLayout(0, 1));
         all.add(row1);
         all.add(row2);
+        all.add(hint);
         JPanel south = new JPanel(new BorderLayout());
         south.add(fields, BorderLayout.NORTH);
         south.add(all, BorderLayout.SOUTH);

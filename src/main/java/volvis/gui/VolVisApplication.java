@@ -48,6 +48,9 @@ public final class VolVisApplication {
     private final VolumeLoader loader;
     private final RenderWorker worker;
     private final AppMenus menus;
+    /** What is remembered between launches; null where nothing is (tests' windows start from the defaults). */
+    private final UserSettings settings;
+    private final UnsavedChanges unsaved = new UnsavedChanges();
     private int busyCount;
     /** The volume whose gradients are being computed in the background, or null (one job per volume). */
     private Volume gradientsPending;
@@ -59,6 +62,15 @@ public final class VolVisApplication {
 
     /** Builds the window (on the event thread) with the given frame renderer (display tests pass a stand-in). */
     public VolVisApplication(FrameRenderer frames) {
+        this(frames, null);
+    }
+
+    /**
+     * Builds the window (on the event thread); with {@code settings} it opens at the remembered size and
+     * remembers folder, window size, mode and transfer function when it quits.
+     */
+    public VolVisApplication(FrameRenderer frames, UserSettings settings) {
+        this.settings = settings;
         loader = new VolumeLoader(this::showError, this::busy);
         worker = new RenderWorker(frames, this::frameDone, m -> status.setText("Rendering failed: " + m));
         renderPanel = new RaycastRendererPanel(state);
@@ -74,16 +86,19 @@ public final class VolVisApplication {
                 tf2dPanel.ensureHistogram();
             }
         });
+        NumberFields.configureAll(tabs);
+        Tooltips.install(tabs);
         menus = new AppMenus(this);
         state.addListener(this::requestFrame);
         // The tabs scroll rather than stretch the window, so the view can keep a scene's image size.
-        javax.swing.JScrollPane tabScroll = new javax.swing.JScrollPane(tabs,
+        javax.swing.JScrollPane tabScroll = new javax.swing.JScrollPane(WindowFit.controlsFollowingWidth(tabs),
                 javax.swing.ScrollPaneConstants.VERTICAL_SCROLLBAR_AS_NEEDED,
-                javax.swing.ScrollPaneConstants.HORIZONTAL_SCROLLBAR_NEVER);
+                javax.swing.ScrollPaneConstants.HORIZONTAL_SCROLLBAR_AS_NEEDED);
         tabScroll.setBorder(null);
         tabScroll.setPreferredSize(new Dimension(tabs.getPreferredSize().width + 16, 64));
         JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, renderPanel, tabScroll);
         split.setResizeWeight(1);
+        WindowFit.keepViewAtLeastHalf(split);
         JPanel bottom = new JPanel(new BorderLayout(6, 0));
         progress.setPreferredSize(new Dimension(160, 14));
         progress.setVisible(false);
@@ -96,11 +111,16 @@ public final class VolVisApplication {
         frame.addWindowListener(new WindowAdapter() {
             @Override
             public void windowClosing(WindowEvent e) {
-                quit();
+                requestQuit();
             }
         });
+        FileDrop.install(frame.getRootPane(), this::openDropped);
         frame.pack();
+        if (settings != null) {
+            settings.windowSize().ifPresent(frame::setSize);
+        }
         frame.setLocationByPlatform(true);
+        WindowFit.fitToScreen(frame);
     }
 
     /** Starts the application; args[0], if any, is a volume or a scene to open. */
@@ -114,7 +134,7 @@ public final class VolVisApplication {
         VolVisApplication[] app = new VolVisApplication[1];
         try {
             SwingUtilities.invokeAndWait(() -> {
-                app[0] = new VolVisApplication();
+                app[0] = new VolVisApplication(FrameRenderer.raycaster(), UserSettings.forUser());
                 app[0].frame.setVisible(true);
                 if (args.length > 0) {
                     app[0].open(Path.of(args[0]));
@@ -164,6 +184,36 @@ public final class VolVisApplication {
         return recent;
     }
 
+    /** Whether the scene shown was changed since it was last saved or opened. */
+    public boolean hasUnsavedChanges() {
+        return state.hasVolume() && unsaved.isModified(state.scene());
+    }
+
+    /** Opens a file dropped on the window, or says why it does not. */
+    void openDropped(Path file) {
+        if (!java.nio.file.Files.isRegularFile(file)) {
+            showError("Cannot open " + file + ": it is not a file.");
+        } else if (!FileFilters.opens(file)) {
+            showError("Cannot open " + file.getFileName() + ": not a volume (." + String.join(", .",
+                    FileFilters.volumeExtensions()) + ") or a scene (.json).");
+        } else {
+            open(file);
+        }
+    }
+
+    /** Opens an entry of Recent files; one that has gone is reported, named, and taken off the list. */
+    void openRecent(Path file) {
+        if (!java.nio.file.Files.isRegularFile(file)) {
+            recent.remove(file);
+            menus.refreshRecent();
+            showError("Cannot open " + file.getFileName() + " from Recent files: the file " + file
+                    + (java.nio.file.Files.exists(file) ? " is not a regular file." : " no longer exists.")
+                    + " It has been removed from the list.");
+            return;
+        }
+        open(file);
+    }
+
     /** Opens a scene ({@code .json}) or a volume, asking for the layout of an unnamed raw file. */
     public CompletableFuture<VolumeLoader.Loaded> open(Path file) {
         return file.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".json") ? openScene(file)
@@ -201,8 +251,10 @@ public final class VolVisApplication {
         status.setText("Loading " + file.getFileName() + "…");
         Scene previous = state.scene();
         Dimension d = renderPanel.renderSize();
-        java.util.function.Function<Volume, Scene> sceneFor =
-                v -> SceneDefaults.forVolume(v, file, previous, d.width, d.height);
+        java.util.function.Function<Volume, Scene> sceneFor = v -> {
+            Scene start = SceneDefaults.forVolume(v, file, previous, d.width, d.height);
+            return previous == null && settings != null ? settings.restore(start) : start;
+        };
         Optional<RawLayout> chosen = layout;
         return reportFailure(loader.loadVolume(file, layout, sceneFor).thenApply(this::loaded).exceptionallyCompose(e -> {
             Throwable cause = e instanceof java.util.concurrent.CompletionException && e.getCause() != null
@@ -234,6 +286,7 @@ public final class VolVisApplication {
         return reportFailure(loader.loadScene(file).thenApply(l -> {
             renderPanel.setViewSize(l.scene().width(), l.scene().height());
             frame.pack();
+            WindowFit.fitToScreen(frame);
             return loaded(l);
         }), file);
     }
@@ -243,28 +296,51 @@ public final class VolVisApplication {
         recent.add(l.file());
         menus.refreshRecent();
         frame.setTitle("VolVis — " + l.volume().name());
-        status.setText("Loaded " + l.volume());
+        status.setText("Loaded " + describe(state.spacedVolume()));
+        unsaved.markSaved(state.scene());
+        rememberFolder(l.file());
         renderPanel.followViewSize();
         return l;
     }
 
-    /** Writes the scene shown (the view's size, the current mode's keys) to a file. */
+    /**
+     * The volume as the Load tab shows it: the spacing in use (the scene's where it sets one), numbers plain, so
+     * the status line and the tab agree.
+     */
+    static String describe(Volume v) {
+        return String.format(Locale.ROOT, "%s %dx%dx%d %s spacing %s × %s × %s", v.name(), v.dimX(), v.dimY(),
+                v.dimZ(), v.type().key(), AxisTicks.plain(v.spacing(0), 6), AxisTicks.plain(v.spacing(1), 6),
+                AxisTicks.plain(v.spacing(2), 6));
+    }
+
+    /**
+     * Writes the scene shown (the view's size) to a file: the current mode's keys and the other modes'
+     * settings, so that switching mode after opening it finds them as they were.
+     */
     public void saveScene(Path file) throws java.io.IOException {
-        SceneIO.write(state.scene(), file);
+        SceneIO.write(state.scene(), file, SceneIO.Keys.EVERY_MODE);
+        unsaved.markSaved(state.scene());
         recent.add(file);
         menus.refreshRecent();
+        rememberFolder(file);
+    }
+
+    private void rememberFolder(Path file) {
+        Path folder = file.toAbsolutePath().getParent();
+        if (settings != null && folder != null) {
+            settings.rememberFolder(folder);
+        }
     }
 
     void chooseVolume() {
-        JFileChooser fc = new JFileChooser(startFolder().toFile());
+        JFileChooser fc = FileFilters.volumeChooser(startFolder());
         if (fc.showOpenDialog(frame) == JFileChooser.APPROVE_OPTION) {
             openVolume(fc.getSelectedFile().toPath());
         }
     }
 
     void chooseScene() {
-        JFileChooser fc = new JFileChooser(startFolder().toFile());
-        fc.setFileFilter(new javax.swing.filechooser.FileNameExtensionFilter("Scene (JSON)", "json"));
+        JFileChooser fc = FileFilters.sceneChooser(startFolder());
         if (fc.showOpenDialog(frame) == JFileChooser.APPROVE_OPTION) {
             openScene(fc.getSelectedFile().toPath());
         }
@@ -274,7 +350,7 @@ public final class VolVisApplication {
         if (!state.hasVolume()) {
             return;
         }
-        JFileChooser fc = new JFileChooser(startFolder().toFile());
+        JFileChooser fc = FileFilters.sceneChooser(startFolder());
         if (fc.showSaveDialog(frame) == JFileChooser.APPROVE_OPTION) {
             Path p = withExtension(fc.getSelectedFile().toPath(), ".json");
             try {
@@ -327,14 +403,46 @@ public final class VolVisApplication {
         exportImage(withExtension(fc.getSelectedFile().toPath(), ".png"), size.get()[0], size.get()[1]);
     }
 
+    /**
+     * Quits as the user asked (File › Quit, closing the window): with unsaved changes it first asks whether
+     * to save them; Cancel, or a save that is cancelled or fails, keeps the window open.
+     */
+    void requestQuit() {
+        if (hasUnsavedChanges()) {
+            Object[] options = {"Save…", "Quit without saving", "Cancel"};
+            int answer = JOptionPane.showOptionDialog(frame, "The scene has changed since it was last saved or opened."
+                    + "\nSave it before quitting?", "Unsaved changes", JOptionPane.YES_NO_CANCEL_OPTION,
+                    JOptionPane.WARNING_MESSAGE, null, options, options[0]);
+            if (answer == 0) {
+                chooseSaveScene();
+                if (hasUnsavedChanges()) {
+                    return;
+                }
+            } else if (answer != 1) {
+                return;
+            }
+        }
+        quit();
+    }
+
+    /** Closes the window at once, remembering the settings where this window keeps them. */
     void quit() {
+        if (settings != null) {
+            settings.rememberWindowSize(frame.getSize());
+            if (state.hasVolume()) {
+                settings.rememberScene(state.scene());
+            }
+        }
         worker.close();
         frame.dispose();
     }
 
     private Path startFolder() {
-        return state.file() != null && state.file().toAbsolutePath().getParent() != null
-                ? state.file().toAbsolutePath().getParent() : Path.of(".").toAbsolutePath();
+        if (state.file() != null && state.file().toAbsolutePath().getParent() != null) {
+            return state.file().toAbsolutePath().getParent();
+        }
+        Optional<Path> last = settings == null ? Optional.empty() : settings.lastFolder();
+        return last.orElse(Path.of(".").toAbsolutePath());
     }
 
     private static Path withExtension(Path p, String ext) {

@@ -133,6 +133,12 @@ public final class VolumeLoader {
         if (t instanceof OutOfMemoryError) {
             return "Not enough memory to load this volume.";
         }
+        if (t instanceof java.nio.file.NoSuchFileException e) {
+            return "Cannot open " + e.getFile() + ": the file does not exist.";
+        }
+        if (t instanceof java.nio.file.AccessDeniedException e) {
+            return "Cannot open " + e.getFile() + ": permission denied.";
+        }
         String m = t.getMessage();
         return m == null || m.isBlank() ? t.getClass().getSimpleName() : m;
     }

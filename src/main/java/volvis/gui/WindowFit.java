@@ -19,6 +19,9 @@ public final class WindowFit {
     /** The share of the split's width the render view keeps when the window shrinks. */
     public static final double VIEW_SHARE = 0.5;
 
+    /** Below this width (pixels) the control tabs stop narrowing and scroll sideways. */
+    public static final int NARROWEST_CONTROLS = 300;
+
     private WindowFit() {
     }
 
@@ -58,6 +61,48 @@ public final class WindowFit {
         int y = Math.max(usable.y, Math.min(b.y, usable.y + usable.height - height));
         if (x != b.x || y != b.y) {
             w.setLocation(x, y);
+        }
+    }
+
+    /**
+     * Wraps the control tabs for a scroll pane: they take the viewport's width while it is at least
+     * {@link #NARROWEST_CONTROLS} (fields narrow instead of running off the edge) and scroll sideways below.
+     */
+    public static javax.swing.JPanel controlsFollowingWidth(java.awt.Component tabs) {
+        return new ViewportWidthPanel(tabs);
+    }
+
+    private static final class ViewportWidthPanel extends javax.swing.JPanel implements javax.swing.Scrollable {
+        private static final long serialVersionUID = 1L;
+
+        ViewportWidthPanel(java.awt.Component content) {
+            super(new java.awt.BorderLayout());
+            add(content, java.awt.BorderLayout.CENTER);
+        }
+
+        @Override
+        public java.awt.Dimension getPreferredScrollableViewportSize() {
+            return getPreferredSize();
+        }
+
+        @Override
+        public int getScrollableUnitIncrement(Rectangle visible, int orientation, int direction) {
+            return 16;
+        }
+
+        @Override
+        public int getScrollableBlockIncrement(Rectangle visible, int orientation, int direction) {
+            return orientation == javax.swing.SwingConstants.VERTICAL ? visible.height : visible.width;
+        }
+
+        @Override
+        public boolean getScrollableTracksViewportWidth() {
+            return getParent() instanceof javax.swing.JViewport v && v.getWidth() >= NARROWEST_CONTROLS;
+        }
+
+        @Override
+        public boolean getScrollableTracksViewportHeight() {
+            return getParent() instanceof javax.swing.JViewport v && v.getHeight() >= getPreferredSize().height;
         }
     }
 }
