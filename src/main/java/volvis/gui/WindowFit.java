@@ -25,12 +25,16 @@ public final class WindowFit {
     private WindowFit() {
     }
 
-    /** After every resize of {@code split}, moves its divider right where the view would be under half. */
+    /** After every resize of {@code split}, moves its divider right where the view would get under half the window. */
     public static void keepViewAtLeastHalf(JSplitPane split) {
         split.addComponentListener(new ComponentAdapter() {
             @Override
             public void componentResized(ComponentEvent e) {
-                int least = (int) Math.ceil(split.getWidth() * VIEW_SHARE);
+                Window w = javax.swing.SwingUtilities.getWindowAncestor(split);
+                int width = w != null ? w.getWidth() : split.getWidth();
+                // the left component starts after the split's inset and ends at the divider
+                int least = Math.min(split.getWidth() - split.getDividerSize(),
+                        (int) Math.ceil(width * VIEW_SHARE) + split.getInsets().left);
                 if (split.getDividerLocation() < least) {
                     split.setDividerLocation(least);
                 }
