@@ -286,6 +286,10 @@ public final class VolVisApplication {
         return reportFailure(loader.loadScene(file).thenApply(l -> {
             renderPanel.setViewSize(l.scene().width(), l.scene().height());
             frame.pack();
+            if (renderPanel.getParent() instanceof JSplitPane split) {
+                split.resetToPreferredSizes(); // the divider follows the scene's image size, not its last place
+                split.validate();
+            }
             WindowFit.fitToScreen(frame);
             return loaded(l);
         }), file);

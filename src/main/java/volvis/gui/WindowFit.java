@@ -27,16 +27,22 @@ public final class WindowFit {
 
     /** After every resize of {@code split}, moves its divider right where the view would get under half the window. */
     public static void keepViewAtLeastHalf(JSplitPane split) {
+        // by minimum sizes, which the split honours when it lays out, so the divider stays its own otherwise
         split.addComponentListener(new ComponentAdapter() {
             @Override
             public void componentResized(ComponentEvent e) {
                 Window w = javax.swing.SwingUtilities.getWindowAncestor(split);
-                int width = w != null ? w.getWidth() : split.getWidth();
-                // the left component starts after the split's inset and ends at the divider
-                int least = Math.min(split.getWidth() - split.getDividerSize(),
-                        (int) Math.ceil(width * VIEW_SHARE) + split.getInsets().left);
-                if (split.getDividerLocation() < least) {
-                    split.setDividerLocation(least);
+                java.awt.Component view = split.getLeftComponent();
+                if (w == null || view == null) {
+                    return;
+                }
+                int half = (int) Math.ceil(w.getWidth() * VIEW_SHARE);
+                view.setMinimumSize(new java.awt.Dimension(Math.min(half, view.getPreferredSize().width), 0));
+                if (split.getRightComponent() != null) {
+                    split.getRightComponent().setMinimumSize(new java.awt.Dimension(0, 0));
+                }
+                if (view.getWidth() < view.getMinimumSize().width) {
+                    split.setDividerLocation(view.getMinimumSize().width + split.getInsets().left);
                 }
             }
         });

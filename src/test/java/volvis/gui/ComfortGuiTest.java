@@ -135,6 +135,7 @@ class ComfortGuiTest {
         user.click(onEdt(() -> Controls.button(chooser.getContentPane(), "OK")));
         waitFor("the background in the scene", () -> app.state().scene().background().equals(
                 new Color3(51 / 255.0, 102 / 255.0, 153 / 255.0)));
+        user.click(app.renderPanel());
         user.key(0, KeyEvent.VK_F1);
         waitFor("the shortcuts dialog", () -> GuiTestSupport.visibleDialog() != null);
         JDialog help = onEdt(GuiTestSupport::visibleDialog);

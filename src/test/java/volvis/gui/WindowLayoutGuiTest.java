@@ -21,6 +21,8 @@ class WindowLayoutGuiTest {
         VolVisApplication app = GuiTestSupport.openOn(GuiTestSupport.HEAD_CT);
         try {
             runOnEdt(() -> {
+                app.renderPanel().setViewSize(800, 700); // a view that wants more than half of 900 px
+                app.frame().pack();
                 app.frame().setLocation(0, 0);
                 app.frame().setSize(1300, 850);
                 app.frame().validate();
