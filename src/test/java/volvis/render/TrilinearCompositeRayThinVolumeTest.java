@@ -146,4 +146,47 @@ class TrilinearCompositeRayThinVolumeTest {
             }
         }
     }
+
+    @Test
+    void framesThatSkipEmptySpaceGiveTheGeneralLoopsColours() {
+        // a TF transparent over the lower half of the range: bricks and cells of every kind (invisible, mixed,
+        // dense), unshaded and shaded with stored gradients (read directly in dense bricks) and per sample
+        Random random = new Random(13);
+        double[] expected = new double[3];
+        double[] actual = new double[3];
+        int visible = 0;
+        for (Volume v : thinVolumes()) {
+            double mid = (v.min() + v.max()) / 2;
+            TransferFunction half = tf(point(v.min(), 0, 0, 0, 0), point(mid, 0.2, 0.4, 0.9, 0),
+                    point(v.max(), 0.9, 0.6, 0.1, 0.8));
+            for (ShadingModel model : new ShadingModel[] {ShadingModel.NONE, ShadingModel.PHONG}) {
+                for (boolean stored : new boolean[] {true, false}) {
+                    Scene s = scene(Mode.COMPOSITE, 4, 4).transferFunction(half).shading(Shading.of(model))
+                            .background(BACKGROUND).step(1.0).build();
+                    TransferTable table = TransferTable.build(s.effectiveTransferFunction(v), v.min(), v.max(), 1.0);
+                    EmptySpace space = EmptySpace.bounds(v, Filter.TRILINEAR).visibleWhereOpaque(table);
+                    Frame frame = new Frame(s, exact(), v, table, model == ShadingModel.NONE ? null
+                            : stored ? v.gradients() : new OnTheFlyGradients(v), 0, space);
+                    assertTrue(TrilinearCompositeRay.applies(frame), "the fused loop takes it");
+                    TrilinearCompositeRay fused = new TrilinearCompositeRay(frame);
+                    CompositeRay general = new CompositeRay(frame);
+                    for (int trial = 0; trial < 60; trial++) {
+                        double[] c = chord(v, random);
+                        int count = 2 + random.nextInt(12);
+                        double dx = (c[3] - c[0]) / (count - 1);
+                        double dy = (c[4] - c[1]) / (count - 1);
+                        double dz = (c[5] - c[2]) / (count - 1);
+                        general.trace(c[0], c[1], c[2], dx, dy, dz, count, expected);
+                        fused.trace(c[0], c[1], c[2], dx, dy, dz, count, actual);
+                        visible += expected[0] != BACKGROUND.r() ? 1 : 0;
+                        for (int ch = 0; ch < 3; ch++) {
+                            assertEquals(expected[ch], actual[ch], 1e-5, v + " " + java.util.Arrays.toString(v.dims()) + " "
+                                    + model + " stored " + stored + " trial " + trial + " channel " + ch);
+                        }
+                    }
+                }
+            }
+        }
+        assertTrue(visible > 500, "visible rays " + visible);
+    }
 }
