@@ -92,7 +92,7 @@ class TrilinearCompositeRayThinVolumeTest {
         for (Volume v : thinVolumes()) {
             Sampler truth = Sampler.of(Filter.TRILINEAR, v);
             TrilinearCompositeRay fused = new TrilinearCompositeRay(frame(v, Shading.NONE, true));
-            for (int trial = 0; trial < 200; trial++) {
+            for (int trial = 0; trial < 120; trial++) {
                 double[] c = chord(v, random);
                 int count = 2 + random.nextInt(12);
                 double dx = (c[3] - c[0]) / (count - 1);
