@@ -33,4 +33,13 @@ class KnissGradientBoundsTest {
         assertEquals(0.0, KnissRay.knissOpacity(100, 0, s, 10), 0);
         assertEquals(0.0, KnissRay.knissOpacity(100.5, 0, s, 10), 0);
     }
+
+    @Test
+    void noLargestGradientMeansNoOpacity() {
+        // the documented "0 when G is 0", whatever |g| is passed (w = r·|g|/0 would be infinite)
+        KnissSettings s = new KnissSettings(100, 8, 0, 5, 0.6, Color3.WHITE);
+        assertEquals(0.0, KnissRay.knissOpacity(100, 3, s, 0), 0);
+        assertEquals(0.0, KnissRay.knissOpacity(104, 3, s, 0), 0);
+        assertEquals(0.6 * (1 - 1 / 2.4), KnissRay.knissOpacity(101, 3, s, 10), 1e-15);
+    }
 }
