@@ -35,4 +35,12 @@ class CameraZeroSignTest {
         assertPositiveZero(down.v()[1], "V.y at a=-90");
         assertPositiveZero(down.v()[2], "V.z at a=-90");
     }
+
+    @Test
+    void aTinyNegativeElevationGivesAPositiveZeroUp() {
+        // e = −4.9e−324°: in radians it rounds to −0.0, and sin(−0.0) = −0.0; W.y must still be +0.0
+        Camera c = new Camera(new View(30, -Double.MIN_VALUE, 0, 1, 0, 0), new double[] {4, 5, 6}, 8, 8);
+        assertPositiveZero(c.w()[1], "W.y at e = -MIN_VALUE");
+        assertEquals(0.5, c.w()[0], 1e-15);
+    }
 }
