@@ -61,6 +61,23 @@ class EmptySpaceLastBrickAndEqualityTest {
                 assertEquals(Integer.MAX_VALUE, EmptySpace.run(all), "every axis in its last brick from " + s);
             }
         }
+        // from the first brick, moving down: its near face is the volume's own face 0, no face ahead either
+        for (int axis = 0; axis < 3; axis++) {
+            for (double s : new double[] {0.0, 1e-8, 0.5, 7.5}) {
+                double[] p = {12.5, 12.5, 12.5};
+                double[] step = {0, 0, 0};
+                p[axis] = s;
+                step[axis] = -0.5;
+                long span = space.span(p[0], p[1], p[2], step[0], step[1], step[2]);
+                assertEquals(Integer.MAX_VALUE, EmptySpace.run(span), "axis " + axis + " from " + s + " down in the first brick");
+            }
+            double[] p = {12.5, 12.5, 12.5};
+            double[] step = {0, 0, 0};
+            p[axis] = 12.5;
+            step[axis] = -1;
+            // down from 12.5 in brick 1: the samples above 8 + 1e-7 (12.5 .. 8.5), then the face
+            assertEquals(5, EmptySpace.run(space.span(p[0], p[1], p[2], step[0], step[1], step[2])), "axis " + axis + " down in brick 1");
+        }
         // a MIP region reaches one brick further: from brick 1, the region's far face is the last brick's, the volume's
         long region = space.regionFrom(0, 5000, 9.5, 4.5, 4.5, 1, 0, 0, EmptySpace.reciprocal(1), EmptySpace.reciprocal(0),
                 EmptySpace.reciprocal(0));
@@ -68,6 +85,31 @@ class EmptySpaceLastBrickAndEqualityTest {
         long inner = space.regionFrom(0, 5000, 0.5, 4.5, 4.5, 1, 0, 0, EmptySpace.reciprocal(1), EmptySpace.reciprocal(0),
                 EmptySpace.reciprocal(0));
         assertEquals(samplesBefore(0.5, 1, 16), EmptySpace.end(inner), "bricks 0 and 1: up to 16");
+    }
+
+    @Test
+    void aBrickMeetsEveryRangeThatASampleInItFalls() {
+        // every filter, brute force: the smallest and the largest value sampled at every voxel and on a fine lattice of
+        // the one brick; the ranges that end exactly there contain a sample, so the brick must be visible for them
+        Volume v = bytes(8, 8, 8, (i, j, k) -> (i + j + k) % 2 == 0 ? 40 : 90);
+        for (Filter f : Filter.values()) {
+            volvis.volume.Sampler sampler = volvis.volume.Sampler.of(f, v);
+            double lo = Double.POSITIVE_INFINITY;
+            double hi = Double.NEGATIVE_INFINITY;
+            for (double z = 0; z <= 7; z += 0.25) {
+                for (double y = 0; y <= 7; y += 0.25) {
+                    for (double x = 0; x <= 7; x += 0.25) {
+                        double s = sampler.sample(x, y, z);
+                        lo = Math.min(lo, s);
+                        hi = Math.max(hi, s);
+                    }
+                }
+            }
+            EmptySpace space = EmptySpace.bounds(v, f);
+            assertTrue(space.visibleWhereRangeMeets(0, lo).visible(0), f + ": [0, " + lo + "] holds a sample");
+            assertTrue(space.visibleWhereRangeMeets(hi, 255).visible(0), f + ": [" + hi + ", 255] holds a sample");
+            assertTrue(space.visibleWhereRangeMeets(lo, lo).visible(0), f + ": [" + lo + ", " + lo + "]");
+        }
     }
 
     @Test
