@@ -71,6 +71,9 @@ public final class RaycastRendererPanel extends JPanel {
     /** Asks the window to give the view this size (e.g. a scene's image size); takes effect on pack(). */
     public void setViewSize(int width, int height) {
         view.setPreferredSize(new Dimension(width, height));
+        // a container keeps the preferred size it computed while it is valid: without this pack() would
+        // still lay the window out for the old size
+        view.revalidate();
     }
 
     /** Shows or hides the axes triad in the bottom-left corner. */

@@ -9,8 +9,11 @@ import volvis.scene.Scene;
 
 /**
  * The single background render thread. Each request replaces the one waiting and cancels the frame
- * in flight, so the newest scene is always the next one drawn. Results and errors reach their
- * consumers on the Swing event thread.
+ * in flight, so the newest scene is always the next one drawn; only a quick (interactive, coarser) frame is
+ * let finish when a full frame is asked for behind it, so that the full frame that follows a drag's release or
+ * the wheel's rest never throws away the quick frame the user was about to see (on a slow machine or a large
+ * volume it would otherwise show nothing until the full frame). Results and errors reach their consumers on
+ * the Swing event thread.
  */
 public final class RenderWorker implements AutoCloseable {
     private record Request(RaycastRenderer renderer, Scene scene, RenderOptions options, boolean interactive) {
@@ -21,6 +24,8 @@ public final class RenderWorker implements AutoCloseable {
     private final Consumer<String> onError;
     private final Thread thread;
     private Request pending;
+    /** The request being rendered, or null. */
+    private Request current;
     private boolean busy;
     private boolean closed;
 
@@ -33,7 +38,7 @@ public final class RenderWorker implements AutoCloseable {
         thread.start();
     }
 
-    /** Asks for a frame; cancels whatever is being rendered. */
+    /** Asks for a frame; cancels what is being rendered (but a quick frame when this one is a full frame). */
     public synchronized void request(RaycastRenderer renderer, Scene scene, RenderOptions options,
                                      boolean interactive) {
         pending = new Request(renderer, scene, options, interactive);
@@ -50,12 +55,21 @@ public final class RenderWorker implements AutoCloseable {
         return pending != null;
     }
 
+    /** Whether the frame in flight is to be given up: a newer request waits, and it is not a quick frame a full one waits behind. */
     private synchronized boolean newerRequestWaiting() {
-        return pending != null || closed;
+        if (closed) {
+            return true;
+        }
+        return pending != null && !(isQuick(current) && !pending.interactive());
+    }
+
+    private static boolean isQuick(Request r) {
+        return r != null && r.interactive() && !r.options().equals(RenderOptions.full());
     }
 
     private synchronized Request take() throws InterruptedException {
         busy = false;
+        current = null;
         notifyAll();
         while (pending == null && !closed) {
             wait();
@@ -65,6 +79,7 @@ public final class RenderWorker implements AutoCloseable {
         }
         Request r = pending;
         pending = null;
+        current = r;
         busy = true;
         return r;
     }

@@ -36,11 +36,11 @@ public final class SlicerControls extends JPanel implements ViewerState.Listener
     private final JPanel slicePanel = new JPanel(new GridBagLayout());
     private final JPanel windowPanel = new JPanel(new GridBagLayout());
     private final JComboBox<SliceAxis> axis = new JComboBox<>(SliceAxis.values());
-    private final RangeField position = new RangeField("slice position",
-            "Where the plane lies: the physical coordinate along x, y or z, or the distance from the centre along the view direction (towards the viewer)");
-    private final RangeField level = new RangeField("window level", "The value shown as middle grey");
-    private final RangeField width = new RangeField("window width",
-            "The range of values spread from black to white; values outside it are black or white", 1e-3);
+    private static final String SLICE = "Slice";
+    private static final String WINDOW = "Window (gray mapping)";
+    private final RangeField position = new RangeField("slice position", Tooltips.text(SLICE, "position"));
+    private final RangeField level = new RangeField("window level", Tooltips.text(WINDOW, "level"));
+    private final RangeField width = new RangeField("window width", Tooltips.text(WINDOW, "width"), 1e-3);
     private final JButton resetWindow = new JButton("Reset");
     private boolean updating;
 
@@ -48,10 +48,9 @@ public final class SlicerControls extends JPanel implements ViewerState.Listener
         super(new GridBagLayout());
         this.state = state;
         axis.setName("slice axis");
-        axis.setToolTipText("The slice plane: the view plane, or the plane normal to the volume's x, y or z axis"
-                + " (the view turns to look along that axis)");
+        axis.setToolTipText(Tooltips.text(SLICE, "axis"));
         resetWindow.setName("reset window");
-        resetWindow.setToolTipText("Back to the default window: level = max / 2, width = max (grey = value / max)");
+        resetWindow.setToolTipText(Tooltips.text(WINDOW, "Reset"));
         row(slicePanel, 0, new JLabel("axis"), axis);
         row(slicePanel, 1, new JLabel("position"), position.spinner);
         wide(slicePanel, 2, position.slider);
@@ -60,8 +59,8 @@ public final class SlicerControls extends JPanel implements ViewerState.Listener
         row(windowPanel, 2, new JLabel("width"), width.spinner);
         wide(windowPanel, 3, width.slider);
         wide(windowPanel, 4, resetWindow);
-        slicePanel.setBorder(BorderFactory.createTitledBorder("Slice"));
-        windowPanel.setBorder(BorderFactory.createTitledBorder("Window (gray mapping)"));
+        slicePanel.setBorder(BorderFactory.createTitledBorder(SLICE));
+        windowPanel.setBorder(BorderFactory.createTitledBorder(WINDOW));
         wide(this, 0, slicePanel);
         wide(this, 1, windowPanel);
         axis.addActionListener(e -> chooseAxis((SliceAxis) axis.getSelectedItem()));

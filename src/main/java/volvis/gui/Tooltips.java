@@ -56,6 +56,16 @@ public final class Tooltips {
             entry("transfer function", "Colour and opacity from the 1-D transfer function"),
             entry("LMIP threshold", "LMIP: a local maximum counts from this fraction of the volume's maximum (0 to 1)"),
             entry("background", "The colour behind the volume (the scene's background); also in saved scenes and PNGs"),
+            // Raycaster: slice and window (SlicerControls; the sliders share their field's text)
+            entry("Slice/axis", "The slice plane: the view plane, or the plane normal to the volume's x, y or z axis"
+                    + " (the view turns to look along that axis)"),
+            entry("Slice/position", "Where the plane lies: the physical coordinate along x, y or z, or the distance from"
+                    + " the centre along the view direction (towards the viewer), in physical units (as the spacing)"),
+            entry("Window (gray mapping)/level", "Window level, in voxel values: the value shown as middle grey"),
+            entry("Window (gray mapping)/width", "Window width, in voxel values: the range spread from black to white;"
+                    + " values outside it are black or white (> 0)"),
+            entry("Window (gray mapping)/Reset", "Back to the default window: level = max / 2, width = max"
+                    + " (grey = value / max); the saved scene then has no window"),
             // Raycaster: interaction
             entry("interactive frames while dragging", "While dragging, draw quick coarse frames; a full frame follows the release"),
             entry("step ×", "Interactive frames sample with this multiple of the step (1 to 16, no unit)"),
@@ -71,7 +81,11 @@ public final class Tooltips {
             entry("Preset", "A built-in transfer function, fitted to the value range; applied as soon as it is picked"),
             entry("Save…", "Save the transfer function as a preset file (.json)"),
             entry("Load…", "Load a transfer-function preset file (.json)"),
+            entry("editor", "Opacity (up) over value (across), on the value histogram; click adds a point, drag moves it,"
+                    + " right-click or Delete removes it"),
             // 2D transfer function
+            entry("2D editor", "Gradient magnitude (up) over value (across); drag the apex, a top corner or a cyan line to"
+                    + " change Kniss's triangle"),
             entry("base value", "Kniss: the value at the triangle's apex (gradient 0), in voxel values"),
             entry("radius at top", "Kniss: the triangle's half-width at the largest gradient, in voxel values"),
             entry("gradient min", "Kniss: no opacity below this gradient magnitude (value units per physical unit)"),
@@ -95,6 +109,11 @@ public final class Tooltips {
         return qualified != null ? qualified : TEXTS.get(label);
     }
 
+    /** Whether {@code tip} is one of the table's texts (for the tests: no control makes up its own). */
+    static boolean inTable(String tip) {
+        return TEXTS.containsValue(tip);
+    }
+
     /** Gives every labelled control inside {@code root} its tooltip; returns {@code root}. */
     public static <C extends Container> C install(C root) {
         install(root, null);
@@ -109,11 +128,9 @@ public final class Tooltips {
         for (int i = 0; i < children.length; i++) {
             Component c = children[i];
             if (c instanceof TransferFunctionEditor ed) {
-                ed.setToolTipText("Opacity (up) over value (across), on the value histogram; click adds a point, drag "
-                        + "moves it, right-click or Delete removes it");
+                ed.setToolTipText(text(null, "editor"));
             } else if (c instanceof TransferFunction2DEditor ed) {
-                ed.setToolTipText("Gradient magnitude (up) over value (across); drag the apex, a top corner or a cyan "
-                        + "line to change Kniss's triangle");
+                ed.setToolTipText(text(null, "2D editor"));
             } else if (c instanceof AbstractButton b) {
                 set(b, text(section, b.getText()));
             } else if (c instanceof JLabel l && !l.getText().isBlank()) {

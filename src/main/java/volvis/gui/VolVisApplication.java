@@ -16,7 +16,6 @@ import javax.swing.JLabel;
 import javax.swing.JOptionPane;
 import javax.swing.JPanel;
 import javax.swing.JProgressBar;
-import javax.swing.JSplitPane;
 import javax.swing.JTabbedPane;
 import javax.swing.SwingUtilities;
 import javax.swing.WindowConstants;
@@ -102,9 +101,7 @@ public final class VolVisApplication {
                 javax.swing.ScrollPaneConstants.HORIZONTAL_SCROLLBAR_AS_NEEDED);
         tabScroll.setBorder(null);
         tabScroll.setPreferredSize(new Dimension(tabs.getPreferredSize().width + 16, 64));
-        JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, renderPanel, tabScroll);
-        split.setResizeWeight(1);
-        WindowFit.keepViewAtLeastHalf(split);
+        JPanel viewAndControls = WindowFit.viewBesideControls(renderPanel, tabScroll);
         JPanel bottom = new JPanel(new BorderLayout(6, 0));
         progress.setPreferredSize(new Dimension(160, 14));
         progress.setVisible(false);
@@ -115,7 +112,7 @@ public final class VolVisApplication {
         bottom.add(status, BorderLayout.CENTER);
         bottom.add(bars, BorderLayout.EAST);
         frame.setJMenuBar(menus.build());
-        frame.getContentPane().add(split, BorderLayout.CENTER);
+        frame.getContentPane().add(viewAndControls, BorderLayout.CENTER);
         frame.getContentPane().add(bottom, BorderLayout.SOUTH);
         frame.setDefaultCloseOperation(WindowConstants.DO_NOTHING_ON_CLOSE);
         frame.addWindowListener(new WindowAdapter() {
@@ -238,8 +235,8 @@ public final class VolVisApplication {
     private CompletableFuture<VolumeLoader.Loaded> reportFailure(CompletableFuture<VolumeLoader.Loaded> load, Path file) {
         return load.whenComplete((l, e) -> {
             if (e != null) {
-                SwingUtilities.invokeLater(() -> status.setText("Not loaded: " + file.getFileName()
-                        + (state.volume() == null ? "" : "; still showing " + state.volume().name())));
+                SwingUtilities.invokeLater(() -> feedback.say("Not loaded: " + file.getFileName()
+                        + (state.volume() == null ? "" : "; still showing " + state.volume().name()), state.scene()));
             }
         });
     }
@@ -310,11 +307,7 @@ public final class VolVisApplication {
         status.setText("Loading scene " + file.getFileName() + "…");
         return reportFailure(loader.loadScene(file).thenApply(l -> {
             renderPanel.setViewSize(l.scene().width(), l.scene().height());
-            frame.pack();
-            if (renderPanel.getParent() instanceof JSplitPane split) {
-                split.resetToPreferredSizes(); // the divider follows the scene's image size, not its last place
-                split.validate();
-            }
+            frame.pack(); // the layout gives the view its preferred size when the window is packed to it
             WindowFit.fitToScreen(frame);
             return loaded(l);
         }), file);
@@ -327,7 +320,7 @@ public final class VolVisApplication {
         menus.refreshViewPresets(l.volume().orientation());
         toWarm = InteractiveWarmUp.enabled() ? state.renderer() : null;
         frame.setTitle("VolVis — " + l.volume().name());
-        status.setText("Loaded " + describe(state.spacedVolume()));
+        feedback.say("Loaded " + describe(state.spacedVolume()), state.scene());
         unsaved.markSaved(state.scene());
         rememberFolder(l.file());
         renderPanel.followViewSize();
@@ -386,7 +379,7 @@ public final class VolVisApplication {
             Path p = withExtension(fc.getSelectedFile().toPath(), ".json");
             try {
                 saveScene(p);
-                status.setText("Saved " + p);
+                feedback.say("Saved " + p, state.scene());
             } catch (java.io.IOException | RuntimeException e) {
                 showError(VolumeLoader.message(e));
             }
@@ -398,14 +391,15 @@ public final class VolVisApplication {
      * PNG; failures are reported in a dialog. The future completes when the file is written.
      */
     public CompletableFuture<Void> exportImage(Path p, int width, int height) {
-        Scene big = ImageExport.resized(state.scene(), width, height);
+        Scene shown = state.scene();
+        Scene big = ImageExport.resized(shown, width, height);
         volvis.render.RaycastRenderer renderer = state.renderer();
         busy(true);
         return CompletableFuture.runAsync(() -> {
             try {
                 int[] argb = renderer.render(big, volvis.render.RenderOptions.full());
                 volvis.render.ImageFiles.writePng(argb, big.width(), big.height(), p);
-                SwingUtilities.invokeLater(() -> status.setText("Exported " + p));
+                SwingUtilities.invokeLater(() -> feedback.say("Exported " + p, shown));
             } catch (java.io.IOException e) {
                 SwingUtilities.invokeLater(() -> showError("Export failed: " + VolumeLoader.message(e)));
                 throw new java.io.UncheckedIOException(e);
@@ -493,7 +487,7 @@ public final class VolVisApplication {
                 return; // its job requests a frame when it is done
             }
             gradientsPending = v;
-            feedback.computingGradients();
+            feedback.computingGradients(s);
             busy(true);
             CompletableFuture.runAsync(v::gradients).whenComplete((r, e) -> SwingUtilities.invokeLater(() -> {
                 gradientsPending = null;
@@ -506,7 +500,7 @@ public final class VolVisApplication {
             return;
         }
         if (dragging && interactive.enabled()) {
-            feedback.finished(); // drag frames are the fresh picture; they come within the drag's budget
+            feedback.dragging(s); // drag frames are the fresh picture; they come within the drag's budget
         } else {
             feedback.rendering(s);
         }
@@ -527,7 +521,7 @@ public final class VolVisApplication {
                 toWarm = null;
             }
             if (busyCount == 0) {
-                status.setText(String.format(Locale.ROOT, "%s, %d×%d, %d ms", f.scene().mode().key(), f.width(),
+                feedback.frameShown(String.format(Locale.ROOT, "%s, %d×%d, %d ms", f.scene().mode().key(), f.width(),
                         f.height(), f.millis()));
             }
         }

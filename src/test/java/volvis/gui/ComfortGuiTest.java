@@ -84,6 +84,26 @@ class ComfortGuiTest {
             return out;
         });
         assertTrue(missing.isEmpty(), "controls without a tooltip (add their text to Tooltips): " + missing);
+        List<String> madeUp = onEdt(() -> {
+            List<String> out = new ArrayList<>();
+            for (JComponent c : Controls.all(app.tabs())) {
+                if (!Tooltips.inTable(c.getToolTipText())) {
+                    out.add(Controls.describe(c) + ": " + c.getToolTipText());
+                }
+            }
+            return out;
+        });
+        assertTrue(madeUp.isEmpty(), "tooltips not from the Tooltips table: " + madeUp);
+        // the slice and window controls (shown for the slicer only) are found by their section and label
+        SlicerControls slicer = app.raycasterPanel().slicerControls();
+        assertEquals(onEdt(slicer::positionField), Controls.spinner(slicer, "Slice", "position"));
+        assertEquals(onEdt(slicer::levelField), Controls.spinner(slicer, "Window (gray mapping)", "level"));
+        assertEquals(onEdt(slicer::widthField), Controls.spinner(slicer, "Window (gray mapping)", "width"));
+        assertEquals(Tooltips.text("Slice", "axis"), onEdt(() -> slicer.axisChoice().getToolTipText()));
+        assertEquals(Tooltips.text("Slice", "position"), onEdt(() -> slicer.positionSlider().getToolTipText()));
+        assertEquals(Tooltips.text("Window (gray mapping)", "level"), onEdt(() -> slicer.levelSlider().getToolTipText()));
+        assertEquals(Tooltips.text("Window (gray mapping)", "Reset"),
+                onEdt(() -> slicer.resetWindowButton().getToolTipText()));
         assertTrue(Tooltips.text(null, "ka").contains("Ambient"));
         RobotUser user = new RobotUser();
         runOnEdt(() -> app.tabs().setSelectedIndex(1));
@@ -274,14 +294,19 @@ class ComfortGuiTest {
         GuiTestSupport.close(app);
         app = open(null);
         onEdt(() -> app.openScene(scene)).get(GuiTestSupport.TIMEOUT_MS, TimeUnit.MILLISECONDS);
-        runOnEdt(() -> app.raycasterPanel().selectMode(Mode.ISOSURFACE));
-        assertEquals(red, onEdt(() -> app.state().scene().iso().color()), "the iso colour came back");
-        assertEquals(900.0, onEdt(() -> app.state().scene().iso().value()));
+        String loading = onEdt(app::statusText);
+        assertTrue(loading.contains("spacing 2 × 2 × 3"), "the status line gives the scene's spacing: " + loading);
+        GuiTestSupport.awaitCurrentFrame(app);
         String status = onEdt(app::statusText);
-        assertTrue(status.contains("spacing 2 × 2 × 3"), "the status line gives the scene's spacing: " + status);
+        assertTrue(status.startsWith("Loaded ") && status.contains("spacing 2 × 2 × 3"),
+                "and still does once the frame is on screen: " + status);
         java.awt.Container load = onEdt(() -> (java.awt.Container) app.tabs().getComponentAt(0));
         assertEquals(3.0, onEdt(() -> ((Number) Controls.spinner(load, null, "Spacing z").getValue()).doubleValue()),
                 "the Load tab agrees");
+        // switching mode is news of its own: the status line says what is rendered (RenderFeelGuiTest)
+        runOnEdt(() -> app.raycasterPanel().selectMode(Mode.ISOSURFACE));
+        assertEquals(red, onEdt(() -> app.state().scene().iso().color()), "the iso colour came back");
+        assertEquals(900.0, onEdt(() -> app.state().scene().iso().value()));
         // the scene file goes; the menu shows it as missing, and picking it names the file and the problem
         Files.delete(scene);
         RobotUser user = new RobotUser();
