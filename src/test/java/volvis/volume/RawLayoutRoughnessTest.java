@@ -162,4 +162,66 @@ class RawLayoutRoughnessTest {
         }
         assertTrue(score(RawLayoutGuesser.rank(f), layout(1024, 1024, 1026, VoxelType.UINT8, ByteOrder.LITTLE_ENDIAN, 0)) > 0);
     }
+    /** As {@link #neighbourMeans} for uint16 little-endian voxels {@code v}. */
+    private static double neighbourMeans16(int[] v, int[] d) {
+        double[] sum = new double[3];
+        long[] n = new long[3];
+        for (int z = 0; z < d[2] - 1; z++) {
+            for (int y = 0; y < d[1]; y++) {
+                for (int x = 0; x < d[0]; x++) {
+                    int i = x + d[0] * (y + d[1] * z);
+                    if (x + 1 < d[0]) {
+                        sum[0] += Math.abs(v[i + 1] - v[i]);
+                        n[0]++;
+                    }
+                    if (y + 1 < d[1]) {
+                        sum[1] += Math.abs(v[i + d[0]] - v[i]);
+                        n[1]++;
+                    }
+                    sum[2] += Math.abs(v[i + d[0] * d[1]] - v[i]);
+                    n[2]++;
+                }
+            }
+        }
+        return sum[0] / n[0] + sum[1] / n[1] + sum[2] / n[2];
+    }
+
+    @Test
+    void theBestSixteenAreScoredAtEveryVoxelOfAFileOfAtMost65536Voxels() throws IOException {
+        // 40 x 36 x 25 = 36000 uint16 voxels, value x + 3y + 7z + (x y z mod 5): the last pass scores the best 16 at
+        // 65536 samples, so at every voxel; those read as uint16 little-endian without header share one baseline
+        int[] d = {40, 36, 25};
+        int[] v = new int[d[0] * d[1] * d[2]];
+        ByteBuffer b = ByteBuffer.allocate(v.length * 2).order(ByteOrder.LITTLE_ENDIAN);
+        for (int i = 0; i < v.length; i++) {
+            int x = i % d[0];
+            int y = i / d[0] % d[1];
+            int z = i / (d[0] * d[1]);
+            v[i] = x + 3 * y + 7 * z + (x * y * z) % 5;
+            b.putShort((short) v[i]);
+        }
+        List<RankedLayout> best = RawLayoutGuesser.rank(Files.write(dir.resolve("u16.raw"), b.array())).subList(0, 16);
+        RankedLayout first = null;
+        int compared = 0;
+        for (RankedLayout r : best) {
+            RawLayout l = r.layout();
+            if (l.type() == VoxelType.UINT16 && l.byteOrder() == ByteOrder.LITTLE_ENDIAN && l.headerBytes() == 0) {
+                if (first == null) {
+                    first = r;
+                } else {
+                    assertEquals(neighbourMeans16(v, l.dims()) / neighbourMeans16(v, first.layout().dims()),
+                            r.roughness() / first.roughness(), 1e-12, l.toString());
+                    compared++;
+                }
+            }
+        }
+        assertTrue(compared >= 2, compared + " layouts compared");
+    }
+
+    @Test
+    void onATieTheLayoutWithoutHeaderComesFirst() throws IOException {
+        // flat, 1008 bytes: 8 + 10^3 would be a perfect cube, but no header beats any aspect on a tie
+        RawLayout first = RawLayoutGuesser.rank(Files.write(dir.resolve("flat1008.raw"), new byte[1008])).get(0).layout();
+        assertEquals(0, first.headerBytes(), first.toString());
+    }
 }
