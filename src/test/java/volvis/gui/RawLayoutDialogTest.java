@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 import static volvis.gui.GuiTestSupport.onEdt;
+import static volvis.gui.GuiTestSupport.runOnEdt;
 import static volvis.gui.GuiTestSupport.waitFor;
 
 import java.awt.Component;
@@ -198,7 +199,12 @@ class RawLayoutDialogTest {
     private static void typeInto(Robot robot, JDialog dialog, String field, String text) throws Exception {
         JTextField f = onEdt(() -> find(dialog, JTextField.class, field));
         // a window just shown may not take the first click as focus yet: click again, a few times at most
-        for (int attempt = 0; attempt < 5 && !onEdt(f::isFocusOwner); attempt++) {
+        // a window just shown may not take the first click as focus yet (nor, on a loaded machine without a window
+        // manager, become the focused window): click again, and bring the dialog to the front between clicks
+        for (int attempt = 0; attempt < 10 && !onEdt(f::isFocusOwner); attempt++) {
+            if (attempt > 1) {
+                runOnEdt(dialog::toFront);
+            }
             clickAt(robot, f);
             Thread.sleep(200);
         }

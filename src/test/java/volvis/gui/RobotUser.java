@@ -45,6 +45,23 @@ final class RobotUser {
         click(centre(c));
     }
 
+    /**
+     * Clicks into {@code field} until it owns the focus (a loaded machine may deliver the focus late; keys typed
+     * before it arrives would go to the field before), at most for the test timeout.
+     */
+    void clickUntilFocused(Component field) throws Exception {
+        long end = System.currentTimeMillis() + GuiTestSupport.TIMEOUT_MS;
+        do {
+            click(field);
+            for (int i = 0; i < 20 && !GuiTestSupport.onEdt(field::isFocusOwner); i++) {
+                Thread.sleep(25);
+            }
+        } while (!GuiTestSupport.onEdt(field::isFocusOwner) && System.currentTimeMillis() < end);
+        if (!GuiTestSupport.onEdt(field::isFocusOwner)) {
+            throw new AssertionError("the field never took the focus: " + field.getName());
+        }
+    }
+
     void click(Point p) {
         robot.mouseMove(p.x, p.y);
         robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
@@ -55,7 +72,7 @@ final class RobotUser {
     /** Clicks into a spinner's text, selects all of it and types {@code text}; no Enter, no Tab. */
     void typeInto(JSpinner spinner, String text) throws Exception {
         Component field = GuiTestSupport.onEdt(() -> ((JSpinner.DefaultEditor) spinner.getEditor()).getTextField());
-        click(field);
+        clickUntilFocused(field);
         robot.keyPress(KeyEvent.VK_CONTROL);
         robot.keyPress(KeyEvent.VK_A);
         robot.keyRelease(KeyEvent.VK_A);
