@@ -146,27 +146,37 @@ public final class GLImageView extends GLJPanel implements GLEventListener {
     private void drawImage(GL2 gl) {
         gl.glBindTexture(GL.GL_TEXTURE_2D, texture);
         if (imageDirty) {
-            gl.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 4);
-            gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST);
-            gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST);
-            gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_WRAP_S, GL.GL_CLAMP_TO_EDGE);
-            gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_WRAP_T, GL.GL_CLAMP_TO_EDGE);
-            // ARGB ints are BGRA bytes in memory on little-endian machines; _REV keeps it byte-order safe
-            gl.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA8, imageWidth, imageHeight, 0, GL.GL_BGRA,
-                    GL2.GL_UNSIGNED_INT_8_8_8_8_REV, IntBuffer.wrap(image));
+            upload(gl, image, imageWidth, imageHeight);
             imageDirty = false;
         }
+        drawTexture(gl, 0, 0, imageWidth, imageHeight);
+    }
+
+    /** Loads ARGB pixels into the bound texture, one texel per pixel. */
+    private static void upload(GL2 gl, int[] argb, int width, int height) {
+        gl.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 4);
+        gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST);
+        gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST);
+        gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_WRAP_S, GL.GL_CLAMP_TO_EDGE);
+        gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_WRAP_T, GL.GL_CLAMP_TO_EDGE);
+        // ARGB ints are BGRA bytes in memory on little-endian machines; _REV keeps it byte-order safe
+        gl.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA8, width, height, 0, GL.GL_BGRA,
+                GL2.GL_UNSIGNED_INT_8_8_8_8_REV, IntBuffer.wrap(argb));
+    }
+
+    /** Draws the bound texture over the rectangle at (x, y), width × height. */
+    private static void drawTexture(GL2 gl, float x, float y, float width, float height) {
         gl.glEnable(GL.GL_TEXTURE_2D);
         gl.glTexEnvi(GL2.GL_TEXTURE_ENV, GL2.GL_TEXTURE_ENV_MODE, GL2.GL_REPLACE);
         gl.glBegin(GL2.GL_QUADS);
         gl.glTexCoord2f(0, 0);
-        gl.glVertex2f(0, 0);
+        gl.glVertex2f(x, y);
         gl.glTexCoord2f(1, 0);
-        gl.glVertex2f(imageWidth, 0);
+        gl.glVertex2f(x + width, y);
         gl.glTexCoord2f(1, 1);
-        gl.glVertex2f(imageWidth, imageHeight);
+        gl.glVertex2f(x + width, y + height);
         gl.glTexCoord2f(0, 1);
-        gl.glVertex2f(0, imageHeight);
+        gl.glVertex2f(x, y + height);
         gl.glEnd();
         gl.glDisable(GL.GL_TEXTURE_2D);
     }
@@ -187,28 +197,12 @@ public final class GLImageView extends GLJPanel implements GLEventListener {
     private void drawOverlay(GL2 gl) {
         gl.glBindTexture(GL.GL_TEXTURE_2D, overlayTexture);
         if (overlayDirty) {
-            gl.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 4);
-            gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST);
-            gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST);
-            gl.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA8, overlayWidth, overlayHeight, 0, GL.GL_BGRA,
-                    GL2.GL_UNSIGNED_INT_8_8_8_8_REV, IntBuffer.wrap(overlay));
+            upload(gl, overlay, overlayWidth, overlayHeight);
             overlayDirty = false;
         }
         gl.glEnable(GL.GL_BLEND);
         gl.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA);
-        gl.glEnable(GL.GL_TEXTURE_2D);
-        gl.glTexEnvi(GL2.GL_TEXTURE_ENV, GL2.GL_TEXTURE_ENV_MODE, GL2.GL_REPLACE);
-        gl.glBegin(GL2.GL_QUADS);
-        gl.glTexCoord2f(0, 0);
-        gl.glVertex2f(overlayX, overlayY);
-        gl.glTexCoord2f(1, 0);
-        gl.glVertex2f(overlayX + overlayWidth, overlayY);
-        gl.glTexCoord2f(1, 1);
-        gl.glVertex2f(overlayX + overlayWidth, overlayY + overlayHeight);
-        gl.glTexCoord2f(0, 1);
-        gl.glVertex2f(overlayX, overlayY + overlayHeight);
-        gl.glEnd();
-        gl.glDisable(GL.GL_TEXTURE_2D);
+        drawTexture(gl, overlayX, overlayY, overlayWidth, overlayHeight);
         gl.glDisable(GL.GL_BLEND);
     }
 
