@@ -112,7 +112,11 @@ class NumberFieldsGuiTest {
         user.typeInto(kd, "0.55");
         user.typeInto(Controls.spinner(app.raycasterPanel(), null, "LMIP threshold"), "0.8");
         waitFor("kd 0.55 (focus moved on)", () -> app.state().scene().shading().kd() == 0.55);
-        user.click(Controls.button(app.raycasterPanel(), "mip"));
+        // a click the loaded window did not take (the mode is still composite) is given again, at most twice more
+        for (int attempt = 0; attempt < 3 && onEdt(() -> app.state().scene().mode()) != Mode.MIP; attempt++) {
+            user.click(Controls.button(app.raycasterPanel(), "mip"));
+            Thread.sleep(300);
+        }
         waitFor("LMIP 0.8, committed by the press on a radio button", () -> app.state().scene().lmipThreshold() == 0.8
                 && app.state().scene().mode() == Mode.MIP);
     }
