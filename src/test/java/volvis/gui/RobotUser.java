@@ -51,7 +51,18 @@ final class RobotUser {
      */
     void clickUntilFocused(Component field) throws Exception {
         long end = System.currentTimeMillis() + GuiTestSupport.TIMEOUT_MS;
+        int attempt = 0;
         do {
+            if (attempt++ > 0) {
+                // without a window manager a window may not become the focused one from a click alone
+                GuiTestSupport.runOnEdt(() -> {
+                    java.awt.Window w = javax.swing.SwingUtilities.getWindowAncestor(field);
+                    if (w != null) {
+                        w.toFront();
+                    }
+                    field.requestFocusInWindow();
+                });
+            }
             click(field);
             for (int i = 0; i < 20 && !GuiTestSupport.onEdt(field::isFocusOwner); i++) {
                 Thread.sleep(25);
@@ -71,13 +82,23 @@ final class RobotUser {
 
     /** Clicks into a spinner's text, selects all of it and types {@code text}; no Enter, no Tab. */
     void typeInto(JSpinner spinner, String text) throws Exception {
-        Component field = GuiTestSupport.onEdt(() -> ((JSpinner.DefaultEditor) spinner.getEditor()).getTextField());
-        clickUntilFocused(field);
-        robot.keyPress(KeyEvent.VK_CONTROL);
-        robot.keyPress(KeyEvent.VK_A);
-        robot.keyRelease(KeyEvent.VK_A);
-        robot.keyRelease(KeyEvent.VK_CONTROL);
-        type(text);
+        javax.swing.JFormattedTextField field = GuiTestSupport.onEdt(
+                () -> ((JSpinner.DefaultEditor) spinner.getEditor()).getTextField());
+        // keys a loaded X server dropped (the field then shows something else) are typed again, twice at most
+        for (int attempt = 0; attempt < 3; attempt++) {
+            clickUntilFocused(field);
+            robot.keyPress(KeyEvent.VK_CONTROL);
+            robot.keyPress(KeyEvent.VK_A);
+            robot.keyRelease(KeyEvent.VK_A);
+            robot.keyRelease(KeyEvent.VK_CONTROL);
+            type(text);
+            for (int i = 0; i < 40 && !text.equals(GuiTestSupport.onEdt(field::getText)); i++) {
+                Thread.sleep(25);
+            }
+            if (text.equals(GuiTestSupport.onEdt(field::getText))) {
+                return;
+            }
+        }
     }
 
     void type(String text) {
