@@ -192,8 +192,15 @@ class RenderFeelGuiTest {
             Point at = view.getLocationOnScreen();
             return new Point(at.x + view.getWidth() / 2, at.y + view.getHeight() / 2);
         });
-        robot.mouseMove(p.x, p.y);
-        robot.mouseWheel(-2);
+        // a wheel event the window did not get (the scene's zoom stays) is sent again, twice at most
+        double zoom = before.scene().view().zoom();
+        for (int attempt = 0; attempt < 3 && onEdt(() -> app.state().scene().view().zoom()) == zoom; attempt++) {
+            robot.mouseMove(p.x, p.y);
+            robot.mouseWheel(-2);
+            for (int i = 0; i < 20 && onEdt(() -> app.state().scene().view().zoom()) == zoom; i++) {
+                Thread.sleep(25);
+            }
+        }
         waitFor("a quick frame of the zoomed view", () -> {
             Frame f = app.renderPanel().shownFrame();
             if (f != null && f != before && !seen.contains(f)) {
